@@ -19,11 +19,12 @@ SPEED, X0 = 80.0, 30.0  # m/s; front wheelset 30 m onto the bridge at t = 0
 PROJECT_VEHICLE = {"contact_method": "linear"}
 
 
-def run(vehicle_path, bridge_path, scheme, t_end=0.05, h=1e-3, monitors=(), vehicle_params=None):
+def run(vehicle_path, bridge_path, scheme, t_end=0.05, h=1e-3, monitors=(), vehicle_params=None,
+        bridge_params=None):
     """Vehicle first, then bridge (Gauss–Seidel order); returns (master rows, step stats,
     converged interface outputs at the end)."""
     parts = [Component("vehicle", vehicle_path, {"speed": SPEED, "x0": X0, **(vehicle_params or {})}),
-             Component("bridge", bridge_path)]
+             Component("bridge", bridge_path, bridge_params or {})]
     m = Master(parts, CONNECTIONS, scheme, 0.0, h, t_end, monitors=monitors)
     try:
         rows = m.run()
@@ -44,10 +45,12 @@ IMPLICIT = Scheme(mode="implicit", relaxation=0.9, relative=1e-7, absolute_by_fi
 EXPLICIT = Scheme(mode="explicit")
 
 
+@pytest.mark.parametrize("structure", ["rigid", "fe"])
 @pytest.mark.parametrize("scheme", [IMPLICIT, EXPLICIT], ids=["implicit", "explicit"])
-def test_project_fmus(vehicle_fmu, bridge_fmu, scheme):
+def test_project_fmus(vehicle_fmu, bridge_fmu, scheme, structure):
     rows, steps, final = run(vehicle_fmu, bridge_fmu, scheme, t_end=0.02,
-                             monitors=["vehicle.wheelset[*].Fz"], vehicle_params=PROJECT_VEHICLE)
+                             monitors=["vehicle.wheelset[*].Fz"], vehicle_params=PROJECT_VEHICLE,
+                             bridge_params={"structure": structure})
     assert len(steps) == 20
     if scheme.mode == "implicit":
         assert all(s["converged"] and s["residual_final"] <= 1.0 for s in steps)
@@ -56,7 +59,17 @@ def test_project_fmus(vehicle_fmu, bridge_fmu, scheme):
     assert final["vehicle.wheelset[1].x"] == pytest.approx(X0 + SPEED * 0.02, abs=1e-9)
     assert final["vehicle.wheelset[1].x"] - final["vehicle.wheelset[3].x"] == pytest.approx(17.375, abs=1e-9)
     static = [-(13850 if 13 <= k <= 20 else 15500) * G for k in range(1, 33)]
-    assert rows[0][1:] == pytest.approx(static, rel=1e-6)
+    if structure == "rigid":
+        assert rows[0][1:] == pytest.approx(static, rel=1e-6)
+    else:
+        # On the statically deflected deck the wheel loads redistribute within each car (the
+        # track under its four wheelsets is no longer level), but each car still rests on the
+        # track with its whole weight: vertical equilibrium, sum over its wheelsets.
+        fz = rows[0][1:]
+        assert fz != pytest.approx(static, rel=1e-6)
+        for car in range(8):
+            four = slice(4 * car, 4 * car + 4)
+            assert sum(fz[four]) == pytest.approx(sum(static[four]), rel=1e-6)
 
 
 def test_guided_train_on_the_project_bridge(guided_train_fmu, bridge_fmu):

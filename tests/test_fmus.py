@@ -63,11 +63,26 @@ def test_simulate_vehicle_rigid_moving_axle_loads(vehicle_fmu):
 
 def test_simulate_bridge_rigid_track(bridge_fmu):
     r = simulate_fmu(bridge_fmu, fmi_type="CoSimulation", stop_time=0.2, output_interval=0.02,
-                     start_values={"wheelset[1].Fz": -150e3, "wheelset[1].x": 30.0})
+                     start_values={"wheelset[1].Fz": -150e3, "wheelset[1].x": 30.0,
+                                   "structure": "rigid"})
     assert len(r) == 11
     # Rigid track without irregularities: every track output and monitor is exactly zero.
     for name in r.dtype.names[1:]:
         assert all(r[name] == 0.0), name
+
+
+def test_simulate_bridge_starts_in_static_equilibrium(bridge_fmu):
+    # A constant 150 kN on span 1 from t = 0: the FMU starts from the static deflection under
+    # the loads it is given at initialisation, so nothing moves afterwards (HHT-alpha keeps a
+    # static state static to round-off), and the deck sags under the downward load.
+    r = simulate_fmu(bridge_fmu, fmi_type="CoSimulation", stop_time=0.2, output_interval=0.02,
+                     start_values={"wheelset[1].Fz": -150e3, "wheelset[1].x": 30.0},
+                     output=["track[1].z", "track[1].y", "track[1].vz", "monitor.span1_mid.uz"])
+    z = r["track[1].z"]
+    assert z[0] < -1e-5
+    assert max(abs(v - z[0]) for v in z) < 1e-9 * abs(z[0])
+    assert max(abs(v) for v in r["track[1].vz"]) < 1e-9
+    assert r["monitor.span1_mid.uz"][0] < 0.0
 
 
 def _drive(s, steps, t0, h, seed):

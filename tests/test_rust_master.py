@@ -33,7 +33,7 @@ def viaduct_bin():
     return str(path)
 
 
-def coupling_file(vehicle, bridge, scheme, t_end, h, monitors, vehicle_params=None):
+def coupling_file(vehicle, bridge, scheme, t_end, h, monitors, vehicle_params=None, bridge_params=None):
     """The coupling JSON for `viaduct run` that means what `scheme` means to fmpy_master."""
     accel = {"kind": "none"} if scheme.relaxation is None else \
         {"kind": "constant", "relaxation": scheme.relaxation}
@@ -43,7 +43,7 @@ def coupling_file(vehicle, bridge, scheme, t_end, h, monitors, vehicle_params=No
         "components": [
             {"name": "vehicle", "fmu": vehicle,
              "parameters": {"speed": SPEED, "x0": X0, **(vehicle_params or {})}},
-            {"name": "bridge", "fmu": bridge},
+            {"name": "bridge", "fmu": bridge, "parameters": dict(bridge_params or {})},
         ],
         "connections": [{"from": a, "to": b} for a, b in CONNECTIONS],
         "coupling": {
@@ -58,10 +58,10 @@ def coupling_file(vehicle, bridge, scheme, t_end, h, monitors, vehicle_params=No
     }
 
 
-def run_rust(tmp_path, vehicle, bridge, scheme, t_end, h, monitors, vehicle_params=None):
+def run_rust(tmp_path, vehicle, bridge, scheme, t_end, h, monitors, vehicle_params=None, bridge_params=None):
     scen = tmp_path / "coupling.json"
-    scen.write_text(json.dumps(coupling_file(vehicle, bridge, scheme, t_end, h, monitors, vehicle_params),
-                               indent=1))
+    scen.write_text(json.dumps(coupling_file(vehicle, bridge, scheme, t_end, h, monitors, vehicle_params,
+                                             bridge_params), indent=1))
     out = tmp_path / "out"
     t0 = time.perf_counter()
     done = subprocess.run([viaduct_bin(), "run", str(scen), "--out", str(out), "--quiet"],
@@ -126,7 +126,7 @@ def test_rust_and_fmpy_masters_agree_on_a_third_party_vehicle_and_bridge(
 def test_guided_train_on_the_project_bridge_by_configuration_alone(tmp_path, guided_train_fmu, bridge_fmu):
     monitors = ["vehicle.wheelset[*].Fz", "vehicle.monitor.car*"]
     series, stats, summary, _ = run_rust(tmp_path, guided_train_fmu, bridge_fmu, IMPLICIT, 0.02, 1e-3,
-                                         monitors)
+                                         monitors, bridge_params={"structure": "rigid"})
     assert summary["completed"] is True
     # Rigid track: static axle loads of the guided ICE 3 (15.5 t, cars 4–5 13.85 t; Goicolea 2014).
     assert float(series[-1]["vehicle.wheelset[1].Fz"]) == pytest.approx(-15500 * 9.81, rel=1e-12)

@@ -281,6 +281,68 @@ impl BridgeSolver {
         Ok(())
     }
 
+    /// Static equilibrium under `loads` (K u = F, at rest), for a bridge that starts loaded.
+    /// Full FE factorises K once here (allocates: initialisation only).
+    pub fn set_static(&mut self, loads: &[WheelsetLoad]) -> Result<(), BridgeError> {
+        nodal_loads(&self.model, loads, &mut self.loads0);
+        match &mut self.structure {
+            Structure::Rigid => {}
+            Structure::Full(h) => {
+                self.f0.iter_mut().for_each(|x| *x = 0.0);
+                self.loads0.scatter(&mut self.f0);
+                let mut chol = crate::sparse::SparseCholesky::new(&self.model.pattern, &self.model.k)
+                    .map_err(HhtError::from)?;
+                h.u.copy_from_slice(&self.f0);
+                chol.solve_in_place(&mut h.u);
+                h.v.iter_mut().for_each(|x| *x = 0.0);
+                h.initialise_acceleration(&self.f0)?;
+            }
+            Structure::Modal(m) => m.set_static(&self.loads0),
+        }
+        Ok(())
+    }
+
+    /// Time and the integrator's (displacement, velocity, acceleration) vectors, borrowed:
+    /// full FE per equation, modal per mode, empty when rigid.
+    pub fn state_slices(&self) -> (f64, &[f64], &[f64], &[f64]) {
+        match &self.structure {
+            Structure::Rigid => (self.time, &[], &[], &[]),
+            Structure::Full(h) => (self.time, &h.u, &h.v, &h.a),
+            Structure::Modal(m) => (self.time, &m.q, &m.qd, &m.qdd),
+        }
+    }
+
+    /// Overwrite time and state from slices of the solver's own size (no allocation).
+    pub fn restore_slices(
+        &mut self,
+        time: f64,
+        u: &[f64],
+        v: &[f64],
+        a: &[f64],
+    ) -> Result<(), BridgeError> {
+        let expected = self.size();
+        for got in [u.len(), v.len(), a.len()] {
+            if got != expected {
+                return Err(BridgeError::State { expected, got });
+            }
+        }
+        match &mut self.structure {
+            Structure::Rigid => {}
+            Structure::Full(h) => {
+                h.u.copy_from_slice(u);
+                h.v.copy_from_slice(v);
+                h.a.copy_from_slice(a);
+            }
+            Structure::Modal(m) => {
+                m.q.copy_from_slice(u);
+                m.qd.copy_from_slice(v);
+                m.qdd.copy_from_slice(a);
+            }
+        }
+        self.time = time;
+        Ok(())
+    }
+
     /// Advance from t to t + h with wheelset loads `start` at t and `end` at t + h (linear in
     /// between, DESIGN §3). No allocation unless h differs from the previous step (full FE
     /// then refactorises K* in place).

@@ -79,6 +79,18 @@ impl ModalIntegrator {
         }
     }
 
+    /// Static state under `loads`: qᵢ = φᵢᵀF / ωᵢ², at rest (q̇ = q̈ = 0).
+    pub fn set_static(&mut self, loads: &NodalLoads) {
+        let nm = self.n_modes;
+        Self::project(&self.phi, nm, loads, &mut self.g0);
+        for i in 0..nm {
+            let w = self.omega[i];
+            self.q[i] = self.g0[i] / (w * w);
+            self.qd[i] = 0.0;
+            self.qdd[i] = 0.0;
+        }
+    }
+
     /// Advance one step of length h (s) with loads at the start and the end (no allocation).
     pub fn step(&mut self, h: f64, l0: &NodalLoads, l1: &NodalLoads) {
         let nm = self.n_modes;

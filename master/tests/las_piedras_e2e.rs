@@ -12,18 +12,21 @@ use master::commands::run::{run_scenario, Progress};
 
 static NEVER: AtomicBool = AtomicBool::new(false);
 
-/// Pack bridge.fmu and vehicle.fmu for K = 4 once per test process.
+/// Pack bridge.fmu (for the three-span test bridge: its monitor points) and vehicle.fmu for
+/// K = 4 once per test process.
 fn packed() -> PathBuf {
     static DIR: OnceLock<PathBuf> = OnceLock::new();
     DIR.get_or_init(|| {
         let dir = std::env::temp_dir().join(format!("viaduct-e2e-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
+        let root = Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap();
         pack(PackArgs {
             out: Some(dir.clone()),
             wheelsets: 4,
+            bridge: Some(root.join("bridge-fmu/resources/test-3span.json")),
             write_model_descriptions: false,
         })
-        .unwrap_or_else(|e| panic!("viaduct pack --wheelsets 4: {e}"));
+        .unwrap_or_else(|e| panic!("viaduct pack --wheelsets 4 --bridge test-3span.json: {e}"));
         dir
     })
     .clone()
@@ -88,15 +91,18 @@ fn coupled_run_of_the_projects_fmus_meets_the_tolerance_at_every_step() {
     assert!(j["coupling_stats"]["residual_max"].as_f64().unwrap() <= 1.0);
     assert_eq!(j["coupling_stats"]["tolerance_met_all_steps"], true);
     // DESIGN §6: bridge monitor points (uy, uz, rx) and the car's carbody and wheel peaks.
-    // The monitor points are fixed when the bridge FMU is packed (resources/interface.json, from
-    // the shipped Las Piedras model), whatever `config` the run selects: check those.
+    // The monitor points are fixed when the bridge FMU is packed (resources/interface.json, here
+    // from the three-span test bridge given to `viaduct pack --bridge`).
     let bridge = j["bridge"]["max_abs"].as_object().unwrap();
-    assert!(bridge.contains_key("span11_mid"), "{bridge:?}");
+    assert!(bridge.contains_key("span2_mid"), "{bridge:?}");
     for point in bridge.values() {
         for q in ["uy", "uz", "rx"] {
             assert!(point[q].as_f64().unwrap().is_finite(), "{bridge:?}");
         }
     }
+    // The car (about 56 t) stands on the deck from t = 0 (x0 = 30 m): the deck deflects.
+    let uz_max = bridge.values().map(|p| p["uz"].as_f64().unwrap()).fold(0.0, f64::max);
+    assert!(uz_max > 1e-5, "max |uz| over the monitors = {uz_max} m: the deck did not deflect");
     let vehicle = &j["vehicle"]["max_abs"];
     for q in ["ay", "az"] {
         assert!(vehicle["car1"][q].as_f64().unwrap().is_finite());

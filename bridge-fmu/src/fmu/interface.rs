@@ -36,6 +36,14 @@ pub struct Interface {
     pub wheelsets: usize,
     /// Names of the deck monitor points (outputs `monitor.<name>.uy|uz|rx`).
     pub monitors: Vec<String>,
+    /// Start value of the `config` parameter: the bridge description shipped in `resources/`
+    /// whose monitor points these are.
+    #[serde(default = "default_config")]
+    pub config: String,
+}
+
+fn default_config() -> String {
+    DEFAULT_CONFIG.to_string()
 }
 
 impl Default for Interface {
@@ -53,6 +61,17 @@ impl Interface {
         Interface {
             wheelsets: k,
             monitors: default_monitors(),
+            config: default_config(),
+        }
+    }
+
+    /// K wheelsets and the monitor points of another bridge description, shipped in
+    /// `resources/` as `config` (the file name) and the default of the `config` parameter.
+    pub fn for_bridge(k: usize, config: &str, monitors: Vec<String>) -> Self {
+        Interface {
+            wheelsets: k,
+            monitors,
+            config: config.to_string(),
         }
     }
 
@@ -102,6 +121,12 @@ impl Interface {
                 return Err(format!("field `monitors[{i}]` = {m:?}: duplicate"));
             }
         }
+        let c = &self.config;
+        if c.is_empty() || c.contains('/') || c.contains('\\') {
+            return Err(format!(
+                "field `config` = {c:?}: must be a file name inside resources/"
+            ));
+        }
         Ok(())
     }
 }
@@ -110,6 +135,11 @@ impl Interface {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Vrs {
     pub config: u32,
+    pub structure: u32,
+    pub modes: u32,
+    pub cutoff_frequency: u32,
+    pub alpha: u32,
+    pub irregularity: u32,
     pub ws_x: Vec<u32>,
     pub ws_fy: Vec<u32>,
     pub ws_fz: Vec<u32>,
@@ -135,8 +165,35 @@ pub fn table(iface: &Interface) -> (ModelInfo, Vrs) {
     );
     let config = info.add(Variable::parameter_string(
         "config",
-        DEFAULT_CONFIG,
+        &iface.config,
         "bridge description (JSON); a relative path is resolved against the FMU's resources directory",
+    ));
+    let structure = info.add(Variable::parameter_string(
+        "structure",
+        "fe",
+        "structure model: fe (full finite elements, HHT-alpha), modal (modal superposition) or rigid (no structural motion)",
+    ));
+    let modes = info.add(Variable::parameter_integer(
+        "modes",
+        30,
+        "number of lowest modes kept when structure = modal (ignored when cutoff_frequency > 0)",
+    ));
+    let cutoff_frequency = info.add(Variable::parameter_real(
+        "cutoff_frequency",
+        0.0,
+        "Hz",
+        "structure = modal: keep all modes up to this frequency (0: use `modes`)",
+    ));
+    let alpha = info.add(Variable::parameter_real(
+        "alpha",
+        0.05,
+        "1",
+        "HHT alpha of the structure's integrator, in [0, 1/3] (0: trapezoidal rule)",
+    ));
+    let irregularity = info.add(Variable::parameter_string(
+        "irregularity",
+        "none",
+        "track irregularities: none, or an irregularity settings JSON (relative: in resources/, e.g. erri-b176-low.json)",
     ));
     // `point[k].field` for k = 1..=K.
     let mut per = |point: &str, field: &str, unit: &str, desc: &str, input: bool| -> Vec<u32> {
@@ -232,6 +289,11 @@ pub fn table(iface: &Interface) -> (ModelInfo, Vrs) {
         .collect();
     let vrs = Vrs {
         config,
+        structure,
+        modes,
+        cutoff_frequency,
+        alpha,
+        irregularity,
         ws_x,
         ws_fy,
         ws_fz,
@@ -257,10 +319,10 @@ mod tests {
         let iface = Interface::with_wheelsets(3);
         let (info, vrs) = table(&iface);
         info.check().unwrap();
-        // 1 parameter + 4 inputs and 7 outputs per wheelset + 3 per monitor point.
+        // 6 parameters + 4 inputs and 7 outputs per wheelset + 3 per monitor point.
         let m = iface.monitors.len();
         assert!(iface.monitors.contains(&"span11_mid".to_string()));
-        assert_eq!(info.variables.len(), 1 + 3 * 11 + 3 * m);
+        assert_eq!(info.variables.len(), 6 + 3 * 11 + 3 * m);
         assert_eq!(info.vr("wheelset[2].Fz"), Some(vrs.ws_fz[1]));
         assert_eq!(info.vr("track[3].wx"), Some(vrs.track_wx[2]));
         let i = iface
@@ -277,13 +339,17 @@ mod tests {
         let bad = Interface {
             wheelsets: 0,
             monitors: vec![],
+            config: default_config(),
         };
         assert!(bad.check().unwrap_err().contains("wheelsets"));
         let bad = Interface {
             wheelsets: 4,
             monitors: vec!["span 1".into()],
+            config: default_config(),
         };
         assert!(bad.check().unwrap_err().contains("monitors[0]"));
+        let bad = Interface::for_bridge(4, "../x.json", vec![]);
+        assert!(bad.check().unwrap_err().contains("config"));
     }
 
     #[test]

@@ -3,15 +3,15 @@
 //! - [`interface`]: what is fixed per packed FMU (K wheelsets, monitor points) and the variable
 //!   table built from it — the one source of truth for `modelDescription/bridge.xml`;
 //! - [`sim`]: the [`sim::BridgeSim`] trait the FMU drives, with the plain data it exchanges;
-//! - [`rigid`]: the rigid-track model used until the FE bridge lands;
+//! - [`fe`]: the model behind it: structure (rigid, full FE or modal) plus irregularities;
 //! - [`slave`]: the `fmi2_slave::Model` glue (values ↔ sim). Swapping the physics in means
 //!   changing [`sim::build`] only.
 //!
 //! The C symbols are exported only with the cargo feature `fmi-export` (used by `viaduct pack`),
 //! so the master can link this crate as a library without duplicate `fmi2*` symbols.
 
+pub mod fe;
 pub mod interface;
-pub mod rigid;
 pub mod sim;
 pub mod slave;
 

@@ -63,6 +63,32 @@ impl TrackKinematics {
     }
 }
 
+/// How the structure responds (FMU parameter `structure`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum StructureChoice {
+    /// `"rigid"`: track on rigid ground everywhere (irregularities only).
+    Rigid,
+    /// `"fe"`: the full finite-element model, HHT-α (default).
+    FullFe,
+    /// `"modal"`: modal superposition over the lowest `modes` modes, or over all modes up to
+    /// `cutoff_frequency` when that is > 0.
+    Modal,
+}
+
+impl StructureChoice {
+    /// Parse the parameter value; the error names the parameter and the value.
+    pub fn parse(value: &str) -> Result<Self, ModelError> {
+        match value {
+            "rigid" => Ok(StructureChoice::Rigid),
+            "fe" => Ok(StructureChoice::FullFe),
+            "modal" => Ok(StructureChoice::Modal),
+            other => Err(ModelError::error(format!(
+                "parameter `structure` = {other:?}: expected \"fe\", \"modal\" or \"rigid\""
+            ))),
+        }
+    }
+}
+
 /// Parameters of the bridge FMU as set by the importer.
 #[derive(Clone, Debug, PartialEq)]
 pub struct BridgeParams {
@@ -70,6 +96,33 @@ pub struct BridgeParams {
     pub config: PathBuf,
     /// True when `config` is the parameter's start value (the shipped default).
     pub config_is_default: bool,
+    /// Structure model (parameter `structure`).
+    pub structure: StructureChoice,
+    /// Number of modes kept by modal superposition (parameter `modes`, ≥ 1).
+    pub modes: usize,
+    /// Modal cut-off frequency, Hz (parameter `cutoff_frequency`; 0 = use `modes`).
+    pub cutoff_hz: f64,
+    /// HHT α of the structure's integrator, dimensionless, in [0, 1/3] (parameter `alpha`).
+    pub alpha: f64,
+    /// Irregularity settings JSON (parameter `irregularity`, resolved like `config`);
+    /// `None` = perfect track (parameter value `"none"`).
+    pub irregularity: Option<PathBuf>,
+}
+
+impl BridgeParams {
+    /// The FMU's defaults for a given bridge description (used by the monolithic solver and
+    /// tests that drive a [`BridgeSim`] without FMI).
+    pub fn with_config(config: PathBuf) -> Self {
+        BridgeParams {
+            config,
+            config_is_default: false,
+            structure: StructureChoice::FullFe,
+            modes: 30,
+            cutoff_hz: 0.0,
+            alpha: 0.05,
+            irregularity: None,
+        }
+    }
 }
 
 /// A bridge model as the FMU sees it. Loads over a step are linear: `loads + slope · (τ − t)`
@@ -103,8 +156,8 @@ pub trait BridgeSim {
     fn restore_state(&mut self, bytes: &[u8]) -> Result<(), ModelError>;
 }
 
-/// The bridge model behind the FMU. Today: the rigid track ([`super::rigid::RigidTrack`]); the
-/// FE bridge of issue 3 plugs in here.
+/// The bridge model behind the FMU: structure (rigid, full FE or modal, by `params.structure`)
+/// plus track irregularities ([`super::fe::FeBridge`]).
 pub fn build(params: &BridgeParams, iface: &Interface) -> Result<Box<dyn BridgeSim>, ModelError> {
-    Ok(Box::new(super::rigid::RigidTrack::new(params, iface)?))
+    Ok(Box::new(super::fe::FeBridge::new(params, iface)?))
 }

@@ -4,8 +4,8 @@ use std::path::{Path, PathBuf};
 
 use fmi2_slave::{Model, ModelError, ModelInfo, Values};
 
-use super::interface::{self, Interface, Vrs, DEFAULT_CONFIG};
-use super::sim::{self, BridgeParams, BridgeSim, TrackKinematics, WheelsetLoads};
+use super::interface::{self, Interface, Vrs};
+use super::sim::{self, BridgeParams, BridgeSim, StructureChoice, TrackKinematics, WheelsetLoads};
 
 pub struct BridgeFmu {
     iface: Interface,
@@ -28,12 +28,35 @@ pub fn resolve_config(value: &str, resources: Option<&Path>) -> PathBuf {
 }
 
 impl BridgeFmu {
-    fn params(&self, vars: &Values) -> BridgeParams {
-        let value = vars.string(self.vrs.config);
-        BridgeParams {
-            config: resolve_config(value, self.resources.as_deref()),
-            config_is_default: value == DEFAULT_CONFIG,
+    fn params(&self, vars: &Values) -> Result<BridgeParams, ModelError> {
+        let v = &self.vrs;
+        let res = self.resources.as_deref();
+        let value = vars.string(v.config);
+        let modes = vars.integer(v.modes);
+        if modes < 0 {
+            return Err(ModelError::error(format!(
+                "parameter `modes` = {modes}: must be >= 0"
+            )));
         }
+        let cutoff_hz = vars.real(v.cutoff_frequency);
+        if !(cutoff_hz.is_finite() && cutoff_hz >= 0.0) {
+            return Err(ModelError::error(format!(
+                "parameter `cutoff_frequency` = {cutoff_hz} Hz: must be finite and >= 0"
+            )));
+        }
+        let irregularity = match vars.string(v.irregularity) {
+            "" | "none" => None,
+            p => Some(resolve_config(p, res)),
+        };
+        Ok(BridgeParams {
+            config: resolve_config(value, res),
+            config_is_default: value == self.iface.config,
+            structure: StructureChoice::parse(vars.string(v.structure))?,
+            modes: modes as usize,
+            cutoff_hz,
+            alpha: vars.real(v.alpha),
+            irregularity,
+        })
     }
 
     fn read_loads(&mut self, vars: &Values) {
@@ -93,7 +116,7 @@ impl Model for BridgeFmu {
     }
 
     fn initialize(&mut self, t0: f64, vars: &mut Values) -> Result<(), ModelError> {
-        let mut sim = sim::build(&self.params(vars), &self.iface)?;
+        let mut sim = sim::build(&self.params(vars)?, &self.iface)?;
         self.read_loads(vars);
         sim.initialize(t0, &self.loads, &mut self.track, &mut self.monitors)?;
         self.sim = Some(sim);
@@ -127,7 +150,7 @@ impl Model for BridgeFmu {
 
     fn restore_state(&mut self, bytes: &[u8], vars: &Values) -> Result<(), ModelError> {
         if self.sim.is_none() {
-            self.sim = Some(sim::build(&self.params(vars), &self.iface)?);
+            self.sim = Some(sim::build(&self.params(vars)?, &self.iface)?);
         }
         self.sim.as_mut().expect("just built").restore_state(bytes)
     }

@@ -21,6 +21,10 @@ pub struct PackArgs {
     /// Number of wheelsets K the FMUs are packed for (four per car; 32 = the 8-car ICE 3).
     #[arg(long, default_value_t = 32)]
     pub wheelsets: usize,
+    /// Bridge description (JSON) to ship as the bridge FMU's default `config`: its monitor
+    /// points become the FMU's `monitor.<name>.*` outputs [default: the Las Piedras model].
+    #[arg(long)]
+    pub bridge: Option<PathBuf>,
     /// Only (re)write the committed modelDescription/bridge.xml and vehicle.xml (default K) from
     /// the code, then exit.
     #[arg(long)]
@@ -62,10 +66,30 @@ pub fn run(args: PackArgs) -> CmdResult {
         return Ok(());
     }
 
-    let bridge_iface = bridge_fmu::fmu::Interface::with_wheelsets(args.wheelsets);
+    let (bridge_iface, extra_resource) = match &args.bridge {
+        None => (
+            bridge_fmu::fmu::Interface::with_wheelsets(args.wheelsets),
+            None,
+        ),
+        Some(path) => {
+            let cfg = bridge_fmu::config::BridgeConfig::from_file(path)
+                .map_err(|e| format!("--bridge: {e}"))?;
+            let name = path
+                .file_name()
+                .map(|n| n.to_string_lossy().into_owned())
+                .ok_or_else(|| format!("--bridge {}: not a file name", path.display()))?;
+            let monitors = cfg.monitors.iter().map(|m| m.name.clone()).collect();
+            let text = std::fs::read(path)
+                .map_err(|e| format!("--bridge {}: cannot read: {e}", path.display()))?;
+            (
+                bridge_fmu::fmu::Interface::for_bridge(args.wheelsets, &name, monitors),
+                Some((name, text)),
+            )
+        }
+    };
     bridge_iface
         .check()
-        .map_err(|e| format!("--wheelsets {}: {e}", args.wheelsets))?;
+        .map_err(|e| format!("--wheelsets {} / --bridge: {e}", args.wheelsets))?;
     let vehicle_iface = vehicle_fmu::fmu::Interface::with_wheelsets(args.wheelsets);
     vehicle_iface
         .check()
@@ -83,6 +107,7 @@ pub fn run(args: PackArgs) -> CmdResult {
             library: libs.0,
             xml: bridge_fmu::fmu::model_description_xml(&bridge_iface),
             interface_json: bridge_iface.to_json(),
+            extra: extra_resource,
         },
         Fmu {
             id: "vehicle",
@@ -90,6 +115,7 @@ pub fn run(args: PackArgs) -> CmdResult {
             library: libs.1,
             xml: vehicle_fmu::fmu::model_description_xml(&vehicle_iface),
             interface_json: vehicle_iface.to_json(),
+            extra: None,
         },
     ];
     for fmu in &fmus {
@@ -115,6 +141,8 @@ struct Fmu {
     library: PathBuf,
     xml: String,
     interface_json: String,
+    /// An extra resource (file name, bytes) that replaces a shipped file of the same name.
+    extra: Option<(String, Vec<u8>)>,
 }
 
 impl Fmu {
@@ -165,6 +193,11 @@ impl Fmu {
                 }
                 entries.push((format!("resources/{rel}"), std::fs::read(&f)?, 0o644));
             }
+        }
+        if let Some((name, data)) = &self.extra {
+            let key = format!("resources/{name}");
+            entries.retain(|e| e.0 != key);
+            entries.push((key, data.clone(), 0o644));
         }
         entries.sort_by(|a, b| a.0.cmp(&b.0));
         for (name, data, mode) in &entries {
