@@ -131,3 +131,77 @@ def test_guided_train_on_the_project_bridge_by_configuration_alone(tmp_path, gui
     # Rigid track: static axle loads of the guided ICE 3 (15.5 t, cars 4–5 13.85 t; Goicolea 2014).
     assert float(series[-1]["vehicle.wheelset[1].Fz"]) == pytest.approx(-15500 * 9.81, rel=1e-12)
     assert float(series[-1]["vehicle.wheelset[13].Fz"]) == pytest.approx(-13850 * 9.81, rel=1e-12)
+
+
+def run_moving_loads(tmp_path, bridge, x0_m, loads_n, t_end, h, monitors):
+    """viaduct's built-in moving-load source (paper scenario 1) on `bridge`: constant axle loads."""
+    scen = {
+        "name": "moving-loads-reference",
+        "time": {"start": 0.0, "stop": t_end, "step": h},
+        "components": [
+            {"name": "loads", "source": "moving_loads", "speed_kmh": SPEED * 3.6, "x0_m": x0_m,
+             "axle_load_n": loads_n},
+            {"name": "bridge", "fmu": bridge},
+        ],
+        "connections": [{"from": f"loads.wheelset[k].{q}", "to": f"bridge.wheelset[k].{q}"}
+                        for q in ("x", "Fy", "Fz", "Mx")],
+        "coupling": {"order": "gauss-seidel", "mode": "explicit", "predictor": 0},
+        "output": {"monitor": list(monitors)},
+    }
+    path = tmp_path / "moving-loads.json"
+    path.write_text(json.dumps(scen, indent=1))
+    out = tmp_path / "moving-loads-out"
+    done = subprocess.run([viaduct_bin(), "run", str(path), "--out", str(out), "--quiet"],
+                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    assert done.returncode == 0, f"viaduct run failed:\n{done.stdout}"
+    with open(out / "timeseries.csv") as f:
+        return list(csv.DictReader(f))
+
+
+def test_guided_train_tends_to_the_moving_loads_as_its_suspension_softens(tmp_path, guided_train_fmu,
+                                                                          bridge_fmu):
+    # Issue 9: a perfectly guided train on this project's FE bridge, coupled by configuration
+    # alone, against the moving-load response of the same axle loads. The guided train loads the
+    # track with its static weight plus the inertia of what follows the deck's motion: the
+    # unsprung masses always, the carbodies through the secondary suspension. As the suspension
+    # softens the carbodies decouple and the coupled response tends to the moving loads; what is
+    # left is the (small) unsprung inertia. Deck vertical displacement at midspan of span 1, where
+    # the train stands from t = 0 (x0 = 30 m) and rolls on at 80 m/s.
+    t_end, h = 0.3, 1e-3
+    point = "bridge.monitor.span1_mid.uz"
+    soft = {k: 1e-3 for k in ("kz_secondary", "cz_secondary", "ky_secondary", "cy_secondary")}
+    runs = {}
+    for name, params in (("nominal", {}), ("soft", soft)):
+        d = tmp_path / name
+        d.mkdir()
+        if params:
+            # scale the shipped suspension (tests/thirdparty/guided_train.json) by 1e-3
+            base = {"kz_secondary": 700000.0, "cz_secondary": 40000.0, "ky_secondary": 320000.0,
+                    "cy_secondary": 64000.0}
+            params = {k: base[k] * params[k] for k in params}
+        series, _, summary, _ = run_rust(d, guided_train_fmu, bridge_fmu, IMPLICIT, t_end, h,
+                                         [point, "vehicle.wheelset[*].x", "vehicle.wheelset[*].Fz"],
+                                         vehicle_params=params)
+        assert summary["completed"] is True
+        runs[name] = series
+    first = runs["nominal"][0]
+    k_total = sum(1 for c in first if c.startswith("vehicle.wheelset[") and c.endswith("].x"))
+    x0_m = [float(first[f"vehicle.wheelset[{k}].x"]) for k in range(1, k_total + 1)]
+    loads = [-float(first[f"vehicle.wheelset[{k}].Fz"]) for k in range(1, k_total + 1)]
+    assert x0_m[0] == pytest.approx(X0)
+    ref = run_moving_loads(tmp_path, bridge_fmu, x0_m, loads, t_end, h, [point])
+    uz_ref = [float(r[point]) for r in ref]
+    scale = max(abs(v) for v in uz_ref)
+    assert scale > 1e-4  # the train's weight deflects span 1 measurably (> 0.1 mm)
+
+    def error(series):
+        assert len(series) == len(ref)
+        return max(abs(float(a[point]) - b) for a, b in zip(series, uz_ref)) / scale
+
+    e_nominal, e_soft = error(runs["nominal"]), error(runs["soft"])
+    print(f"max |uz - uz_moving_loads| / max |uz_moving_loads|: nominal {e_nominal:.3e}, "
+          f"soft {e_soft:.3e}")
+    # Both are close to the moving loads (the deck barely accelerates), and softening the
+    # suspension brings the coupled response closer still.
+    assert e_nominal < 0.05
+    assert e_soft < e_nominal

@@ -290,8 +290,9 @@ impl BridgeSolver {
             Structure::Full(h) => {
                 self.f0.iter_mut().for_each(|x| *x = 0.0);
                 self.loads0.scatter(&mut self.f0);
-                let mut chol = crate::sparse::SparseCholesky::new(&self.model.pattern, &self.model.k)
-                    .map_err(HhtError::from)?;
+                let mut chol =
+                    crate::sparse::SparseCholesky::new(&self.model.pattern, &self.model.k)
+                        .map_err(HhtError::from)?;
                 h.u.copy_from_slice(&self.f0);
                 chol.solve_in_place(&mut h.u);
                 h.v.iter_mut().for_each(|x| *x = 0.0);

@@ -101,8 +101,14 @@ fn coupled_run_of_the_projects_fmus_meets_the_tolerance_at_every_step() {
         }
     }
     // The car (about 56 t) stands on the deck from t = 0 (x0 = 30 m): the deck deflects.
-    let uz_max = bridge.values().map(|p| p["uz"].as_f64().unwrap()).fold(0.0, f64::max);
-    assert!(uz_max > 1e-5, "max |uz| over the monitors = {uz_max} m: the deck did not deflect");
+    let uz_max = bridge
+        .values()
+        .map(|p| p["uz"].as_f64().unwrap())
+        .fold(0.0, f64::max);
+    assert!(
+        uz_max > 1e-5,
+        "max |uz| over the monitors = {uz_max} m: the deck did not deflect"
+    );
     let vehicle = &j["vehicle"]["max_abs"];
     for q in ["ay", "az"] {
         assert!(vehicle["car1"][q].as_f64().unwrap().is_finite());

@@ -111,23 +111,54 @@ fn static_equilibrium_with(law: NormalLaw) {
     assert!(acc < 1e-6, "acceleration {acc}");
 }
 
-/// Bounce, pitch, lower and upper sway of the carbody: the simulated free vibration vs an eigenvalue
-/// analysis of the same matrices, M, K = K_susp + K_c, C = C_susp + C_c (K_c, C_c the linearised
-/// contact tangents of paper eq. 2). Modes are identified by an undamped analysis with the wheelsets'
-/// y and θz clamped; the car is released from its static state displaced along that mode shape
-/// (1 mm); the frequency from the zero crossings of its modal coordinate must equal the damped
-/// eigenvalue of the full 31-DOF state matrix [[0, I], [−M⁻¹K, −M⁻¹C]] nearest to it.
-/// Suspension damping is removed and the anti-yaw dashpots relaxed (c → 0) so that the modes are
-/// lightly damped and the crossings clean; the speed is low (1 m/s) so that the creep forces hold the
-/// wheelsets (then the clamped and the full analyses agree too).
-#[test]
-fn natural_frequencies_match_eigen_analysis() {
+/// One carbody mode released from the static state (see `release_carbody_modes`).
+struct ModalRelease {
+    name: &'static str,
+    /// Undamped frequency with the wheelsets' y and θz clamped (identifies the mode), Hz.
+    f_clamped: f64,
+    /// Nearest damped eigenvalue of the full 31-DOF linearised car: frequency Im λ/2π (Hz) and decay
+    /// rate σ = −Re λ (1/s).
+    f_eig: f64,
+    sigma_eig: f64,
+    /// From the simulated modal coordinate: frequency (zero crossings) and decay rate (least-squares
+    /// fit of ln|η| at the half-cycle extrema), Hz and 1/s.
+    f_sim: f64,
+    sigma_sim: f64,
+}
+
+/// Bounce, pitch, lower and upper sway of the carbody of `cfg` at 1 m/s: modes identified by an
+/// undamped analysis with the wheelsets' y and θz clamped; the car is released from its static state
+/// displaced along each mode shape (1 mm) and its modal coordinate η = φᵀM(q − q_s) recorded for
+/// `periods` periods; the reference is the damped eigenvalue of the full 31-DOF state matrix
+/// [[0, I], [−M⁻¹K, −M⁻¹C]] (K = K_susp + K_c, C = C_susp + C_c, K_c and C_c the linearised contact
+/// tangents of paper eq. 2) nearest to the clamped estimate. The anti-yaw dashpots are relaxed
+/// (c → 0) by the callers: their Maxwell states are not in that state matrix. The speed is low so
+/// that the creep forces hold the wheelsets (then the clamped and the full analyses agree too).
+/// Eigenvalues of a real matrix by nalgebra's Schur decomposition with a bounded iteration count
+/// (`complex_eigenvalues` iterates without bound and does not converge on the state matrix once the
+/// stiff, damped wheel–rail contact is in it). The columns and rows of the velocity states are
+/// scaled first, a similarity transform that leaves the eigenvalues unchanged but balances the
+/// stiffness-sized and mass-sized blocks; then the tolerance is relaxed in steps if needed.
+fn eigenvalues(a: DMatrix<f64>) -> Vec<nalgebra::Complex<f64>> {
+    let n = a.nrows() / 2;
+    let scale = a.view((n, 0), (n, n)).amax().sqrt().max(1.0);
+    let mut b = a;
+    for i in 0..n {
+        for j in 0..2 * n {
+            b[(n + i, j)] /= scale;
+            b[(j, n + i)] *= scale;
+        }
+    }
+    for eps in [f64::EPSILON, 1e-14, 1e-12] {
+        if let Some(schur) = b.clone().try_schur(eps, 100_000) {
+            return schur.complex_eigenvalues().iter().copied().collect();
+        }
+    }
+    panic!("Schur decomposition of the car's state matrix did not converge");
+}
+
+fn release_carbody_modes(cfg: TrainConfig, periods: f64) -> Vec<ModalRelease> {
     const SPEED: f64 = 1.0;
-    let cfg = one_car(|t| {
-        t.primary.damping_ns_per_m = [0.0; 3];
-        t.secondary.damping_ns_per_m = [0.0; 3];
-        t.anti_yaw.damping_ns_per_m = 1e-3;
-    });
     let h = 2e-3;
     // One Hertz spring per wheel: the paper's eq. 7b roll law k_θ|Δθ̂ − Δθ|^{3/2} has a zero tangent at
     // equilibrium yet locks the roll at any finite amplitude, so it has no linearisation to compare.
@@ -163,11 +194,10 @@ fn natural_frequencies_match_eigen_analysis() {
             }
         }
     });
-    let damped: Vec<f64> = a
-        .complex_eigenvalues()
+    let damped: Vec<(f64, f64)> = eigenvalues(a)
         .iter()
         .filter(|l| l.im > 0.0)
-        .map(|l| l.im / (2.0 * std::f64::consts::PI))
+        .map(|l| (l.im / (2.0 * std::f64::consts::PI), -l.re))
         .collect();
     let free: Vec<usize> = (0..CAR_DOFS)
         .filter(|&i| !(0..WHEELSETS).any(|w| i == wheelset(w) || i == wheelset(w) + 3))
@@ -205,6 +235,7 @@ fn natural_frequencies_match_eigen_analysis() {
         ("upper sway", sway[1]),
     ];
     let start = train.save_state();
+    let mut out = Vec::new();
     for (name, idx) in cases {
         train.restore_state(&start).unwrap();
         let mode = &modes[idx];
@@ -221,7 +252,6 @@ fn natural_frequencies_match_eigen_analysis() {
             q[i] += scale * mode.shape[a];
         }
         train.set_car_motion(0, q, CarVector::zeros()).unwrap();
-        let periods = 4.0;
         let steps = (periods / mode.frequency_hz / h).ceil() as usize;
         let mut ts = Vec::with_capacity(steps);
         let mut eta = Vec::with_capacity(steps);
@@ -238,23 +268,102 @@ fn natural_frequencies_match_eigen_analysis() {
             ts.push((i + 1) as f64 * h);
             eta.push(e);
         }
-        let f_sim = frequency_from_crossings(&zero_crossings(&ts, &eta));
+        let crossings = zero_crossings(&ts, &eta);
+        let f_sim = frequency_from_crossings(&crossings);
         // The damped eigenvalue of the full car nearest to the clamped undamped estimate.
-        let f_eig = damped
+        let (f_eig, sigma_eig) = damped
             .iter()
             .copied()
             .min_by(|a, b| {
-                (a - mode.frequency_hz)
+                (a.0 - mode.frequency_hz)
                     .abs()
-                    .total_cmp(&(b - mode.frequency_hz).abs())
+                    .total_cmp(&(b.0 - mode.frequency_hz).abs())
             })
             .unwrap();
-        let err = (f_sim - f_eig).abs() / f_eig;
-        println!(
-            "{name}: eigen (clamped wheelsets, undamped) {:.4} Hz, eigen (full, damped) {f_eig:.4} Hz, simulated {f_sim:.4} Hz, rel. error {err:.2e}",
-            mode.frequency_hz
+        // Decay: ln of the largest |η| in each half-cycle between successive crossings, against its
+        // time, fitted by least squares.
+        let mut pts = Vec::new();
+        for w in crossings.windows(2) {
+            let (i0, i1) = ((w[0] / h) as usize, (w[1] / h) as usize);
+            if let Some(i) =
+                (i0..i1.min(eta.len())).max_by(|&a, &b| eta[a].abs().total_cmp(&eta[b].abs()))
+            {
+                pts.push((ts[i], eta[i].abs().ln()));
+            }
+        }
+        let n = pts.len() as f64;
+        let (mt, ml) = (
+            pts.iter().map(|p| p.0).sum::<f64>() / n,
+            pts.iter().map(|p| p.1).sum::<f64>() / n,
         );
-        assert!(err < 0.005, "{name}: {f_sim} vs {f_eig}");
+        let slope = pts.iter().map(|p| (p.0 - mt) * (p.1 - ml)).sum::<f64>()
+            / pts.iter().map(|p| (p.0 - mt) * (p.0 - mt)).sum::<f64>();
+        out.push(ModalRelease {
+            name,
+            f_clamped: mode.frequency_hz,
+            f_eig,
+            sigma_eig,
+            f_sim,
+            sigma_sim: -slope,
+        });
+    }
+    out
+}
+
+/// Frequencies: the simulated free vibration of bounce, pitch, lower and upper sway vs the eigenvalue
+/// analysis of the same matrices (`release_carbody_modes`). Suspension damping is removed and the
+/// anti-yaw dashpots relaxed so that the modes are lightly damped and the crossings clean.
+#[test]
+fn natural_frequencies_match_eigen_analysis() {
+    let cfg = one_car(|t| {
+        t.primary.damping_ns_per_m = [0.0; 3];
+        t.secondary.damping_ns_per_m = [0.0; 3];
+        t.anti_yaw.damping_ns_per_m = 1e-3;
+    });
+    for m in release_carbody_modes(cfg, 4.0) {
+        let err = (m.f_sim - m.f_eig).abs() / m.f_eig;
+        println!(
+            "{}: eigen (clamped wheelsets, undamped) {:.4} Hz, eigen (full, damped) {:.4} Hz, simulated {:.4} Hz, rel. error {err:.2e}",
+            m.name, m.f_clamped, m.f_eig, m.f_sim
+        );
+        assert!(err < 0.005, "{}: {} vs {}", m.name, m.f_sim, m.f_eig);
+    }
+}
+
+/// Damping: with the ICE 3's primary and secondary dampers, bounce, pitch and lower sway released
+/// from the static state decay at the rate σ = −Re λ of their damped eigenvalue (same matrices,
+/// `release_carbody_modes`; the anti-yaw dashpots relaxed). This checks the suspension damping C and
+/// the creep damping C_c of the simulation against the linear analysis. The upper sway is left out:
+/// its damped eigenvalue cannot be identified by frequency alone (the clamped estimate 1.018 Hz is
+/// nearest to the pitch eigenvalue, 1.084 Hz; the candidates at 0.93 and 0.70 Hz have ζ ≈ 0.3 and
+/// 0.5), and so heavily damped a release is overtaken by the lower sway within a cycle, so a
+/// single-mode fit does not apply. Identifying it needs the eigenvectors.
+#[test]
+fn carbody_modes_decay_at_the_eigenvalue_rate() {
+    let cfg = one_car(|t| t.anti_yaw.damping_ns_per_m = 1e-3);
+    for m in release_carbody_modes(cfg, 3.0)
+        .into_iter()
+        .filter(|m| m.name != "upper sway")
+    {
+        let err_s = (m.sigma_sim - m.sigma_eig).abs() / m.sigma_eig;
+        let err_f = (m.f_sim - m.f_eig).abs() / m.f_eig;
+        println!(
+            "{}: damped eigenvalue {:.4} Hz, σ {:.4} 1/s (ζ {:.3}); simulated {:.4} Hz, σ {:.4} 1/s; rel. errors {err_f:.2e}, {err_s:.2e}",
+            m.name,
+            m.f_eig,
+            m.sigma_eig,
+            m.sigma_eig / (m.sigma_eig.hypot(2.0 * std::f64::consts::PI * m.f_eig)),
+            m.f_sim,
+            m.sigma_sim
+        );
+        assert!(err_f < 0.005, "{}: {} vs {} Hz", m.name, m.f_sim, m.f_eig);
+        assert!(
+            err_s < 0.02,
+            "{}: σ {} vs {}",
+            m.name,
+            m.sigma_sim,
+            m.sigma_eig
+        );
     }
 }
 
@@ -292,7 +401,8 @@ fn free_wheelsets_oscillate_with_klingel_wavelength() {
     let v = 5.0;
     let h = 2e-3;
     // The kinematic coupling needs the yaw-angle term of the lateral creepage, which the paper's
-    // eq. 5b omits (off by default): with it off a yawed wheelset feels no lateral creep at all.
+    // printed eq. 5b omits (on by default, set here explicitly): with it off a yawed wheelset feels
+    // no lateral creep at all and there is no kinematic oscillation.
     let mut train = Train::new(
         cfg,
         VehicleSettings {
@@ -338,7 +448,10 @@ fn free_wheelsets_oscillate_with_klingel_wavelength() {
 /// Lateral track bump y(x) = A/2 (1 − cos 2π(x − x_b)/λ) over one wavelength, fed as DESIGN §3
 /// inputs with their exact rates and slopes. Small amplitudes: the response is linear in A
 /// (superposition); after the bump the carbody lateral acceleration decays through the suspension
-/// damping, faster with the secondary lateral dampers than without.
+/// damping, faster with the secondary lateral dampers than without. "Small" means below the first
+/// contact-point jump of S1002 on UIC60 1:40 (between Δy = 0.2 and 0.3 mm, see docs/contact.md):
+/// with the kinematic yaw coupling on (the default) the wheelsets' relative motion reaches it for
+/// bumps of 0.25 mm (measured: 0.25 vs 0.5 mm deviate by 117 % of the peak, 0.05 vs 0.1 mm by 1.2 %).
 #[test]
 fn lateral_bump_response_is_linear_and_decays() {
     let v = 300.0 / 3.6;
@@ -384,8 +497,8 @@ fn lateral_bump_response_is_linear_and_decays() {
     };
     let cfg = one_car(|_| {});
     let t_end = 4.0;
-    let a1 = run(cfg.clone(), 0.25e-3, t_end);
-    let a2 = run(cfg.clone(), 0.5e-3, t_end);
+    let a1 = run(cfg.clone(), 0.05e-3, t_end);
+    let a2 = run(cfg.clone(), 0.1e-3, t_end);
     let peak2 = a2.iter().fold(0.0f64, |m, x| m.max(x.abs()));
     let dev = a1
         .iter()
@@ -408,7 +521,7 @@ fn lateral_bump_response_is_linear_and_decays() {
     };
     let decay_damped = window_peak(&a2, 3.0, 4.0) / window_peak(&a2, 0.0, 1.0);
     let undamped_cfg = one_car(|t| t.secondary.damping_ns_per_m[1] = 0.0);
-    let a3 = run(undamped_cfg, 0.5e-3, t_end);
+    let a3 = run(undamped_cfg, 0.1e-3, t_end);
     let decay_undamped = window_peak(&a3, 3.0, 4.0) / window_peak(&a3, 0.0, 1.0);
     println!("bump: late/early peak ratio {decay_damped:.3} with, {decay_undamped:.3} without secondary lateral dampers");
     assert!(decay_damped < 0.2, "ratio {decay_damped}");
@@ -448,6 +561,11 @@ fn derailment_is_reported_with_car_wheelset_and_time() {
     assert!(matches!(e, VehicleError::Contact { .. }), "{msg}");
     assert!(
         msg.contains("car1") && msg.contains("wheelset") && msg.contains("t = "),
+        "{msg}"
+    );
+    // ... and the value: the lateral shift that left the table.
+    assert!(
+        msg.contains("dy = ") && msg.contains("outside the tabulated range"),
         "{msg}"
     );
 }
@@ -584,6 +702,11 @@ fn wheel_unloading_is_reported_and_state_kept() {
         "{msg}"
     );
     assert!(msg.contains("car1") && msg.contains("t = 0.001"), "{msg}");
+    // ... and the value: the normal force that reached zero.
+    assert!(
+        msg.contains("normal force") && msg.contains(" N <= 0"),
+        "{msg}"
+    );
     // Failed step: the state is the one before it (inputs aside, which the caller set).
     let after = train.save_state();
     assert_eq!(after.cars, before.cars);

@@ -63,7 +63,10 @@ impl FeBridge {
         } else {
             return Err(err(
                 ctx,
-                format!("bridge description {} does not exist", params.config.display()),
+                format!(
+                    "bridge description {} does not exist",
+                    params.config.display()
+                ),
             ));
         };
         let mode = match params.structure {

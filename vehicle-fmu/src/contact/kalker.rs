@@ -5,11 +5,16 @@
 //! Sources of the numbers: C11, C22, C23 for ν = 0.25 as in reference-values.md (Kalker 1990 table
 //! E.3), and for ν = 0, 0.5 the same table as transcribed in public code (checked: its ν = 0.25 row
 //! equals reference-values.md digit for digit, and C11 = C22 at ν = 0 as the theory requires).
-//! **C33 is unconfirmed**: the values below (a/b ≤ 1 side) are the table-E.3 numbers as recalled by
-//! the author of this module and could not be checked against a primary source in this session;
-//! for a/b > 1 no value is tabulated here and C33 is continued with the (ab)-scaling of the
-//! simplified theory (see `c33`). C33 enters only the linear method's spin moment; FASTSIM and the
-//! table do not use it.
+//! C33 (spin moment): the ν = 0.25 row over the whole range a/b = 0.1 … 10 is Kalker's table E.3 as
+//! transcribed in public code (a Python wheel–rail contact module tabulating C11, C22, C23, C33
+//! against g for ν = 0.25; found with the project's code search, 2026-12-13), and it equals the
+//! values this module held from recollection on the a/b ≤ 1 side digit for digit. **The ν = 0 and
+//! ν = 0.5 rows are still from recollection of the same table** (no public transcription of them was
+//! found); at the steel value ν = 0.28 they carry Lagrange weights −0.053 and +0.067 against 0.986
+//! for the confirmed row. The former continuation C33(1)·√(a/b) for a/b > 1 was wrong in trend
+//! (table: C33 falls from 1.19 to 0.526 at ν = 0.25 between a/b = 1 and 10; the continuation rose
+//! to 3.76) and is gone. C33 enters only the linear method's spin moment; FASTSIM and the table do
+//! not use it.
 //!
 //! Force law (forces on the wheel, creepages of the wheel relative to the rail, see `creepage.rs`):
 //! Fx = −G ab C11 ξ; Fy = −G ab C22 η − G (ab)^{3/2} C23 φ; Mz = G (ab)^{3/2} C23 η − G (ab)² C33 φ.
@@ -83,11 +88,21 @@ const C23: [[f64; 19]; 3] = [
         2.96, 3.70, 5.01, 7.89, 18.0,
     ],
 ];
-// UNCONFIRMED (see module doc): a/b = 0.1 … 1.0 only.
-const C33_LOW: [[f64; 10]; 3] = [
-    [6.42, 3.46, 2.49, 2.02, 1.74, 1.56, 1.43, 1.34, 1.27, 1.21],
-    [8.28, 4.27, 2.96, 2.32, 1.93, 1.68, 1.50, 1.37, 1.27, 1.19],
-    [11.7, 5.66, 3.72, 2.77, 2.22, 1.86, 1.60, 1.42, 1.27, 1.16],
+// Kalker 1990 table E.3, columns as G_NODES. Row ν = 0.25 confirmed against a public
+// transcription; rows ν = 0 and 0.5 from recollection (see module doc).
+const C33: [[f64; 19]; 3] = [
+    [
+        6.42, 3.46, 2.49, 2.02, 1.74, 1.56, 1.43, 1.34, 1.27, 1.21, 1.16, 1.10, 1.05, 1.01, 0.958,
+        0.912, 0.868, 0.828, 0.795,
+    ],
+    [
+        8.28, 4.27, 2.96, 2.32, 1.93, 1.68, 1.50, 1.37, 1.27, 1.19, 1.11, 1.04, 0.965, 0.892,
+        0.819, 0.747, 0.674, 0.601, 0.526,
+    ],
+    [
+        11.7, 5.66, 3.72, 2.77, 2.22, 1.86, 1.60, 1.42, 1.27, 1.16, 1.06, 0.954, 0.852, 0.751,
+        0.650, 0.549, 0.446, 0.341, 0.228,
+    ],
 ];
 
 /// Kalker's creep coefficients at one a/b and ν.
@@ -136,25 +151,8 @@ pub fn coefficients(a_over_b: f64, nu: f64) -> CreepCoefficients {
         c11: lookup(&C11, &w, i, f),
         c22: lookup(&C22, &w, i, f),
         c23: lookup(&C23, &w, i, f),
-        c33: c33(a_over_b, &w),
+        c33: lookup(&C33, &w, i, f),
     }
-}
-
-/// C33: table (unconfirmed) for a/b ≤ 1; for a/b > 1 continued from a/b = 1 with G (ab)² C33
-/// ∝ a^{5/2} b^{3/2}·const/(ab)² — the scaling of the simplified theory's spin moment at fixed b —
-/// i.e. C33(g) = C33(1) g^{1/2}. A stated approximation, not Kalker's number.
-fn c33(a_over_b: f64, w: &[f64; 3]) -> f64 {
-    let at = |j: usize| w[0] * C33_LOW[0][j] + w[1] * C33_LOW[1][j] + w[2] * C33_LOW[2][j];
-    let g = a_over_b.clamp(0.1, 10.0);
-    if g >= 1.0 {
-        return at(9) * g.sqrt();
-    }
-    let mut i = 0;
-    while i < 8 && G_NODES[i + 1] < g {
-        i += 1;
-    }
-    let f = (g - G_NODES[i]) / (G_NODES[i + 1] - G_NODES[i]);
-    at(i) + f * (at(i + 1) - at(i))
 }
 
 /// Linear-theory forces on the wheel: (Fx, Fy, Mz) in N, N, N·m.
@@ -196,6 +194,36 @@ mod tests {
                     && (c.c22 - r22).abs() < 1e-9
                     && (c.c23 - r23).abs() < 1e-9
             );
+        }
+    }
+
+    #[test]
+    fn spin_coefficient_matches_table_e3_at_nu_quarter() {
+        // Kalker 1990 table E.3, ν = 0.25, C33 (public transcription, see module doc):
+        // a/b = 0.1 → 8.28, 0.5 → 1.93, 1 → 1.19; b/a = 0.5 → 0.819, 0.1 → 0.526.
+        for (g, r33) in [
+            (0.1, 8.28),
+            (0.5, 1.93),
+            (1.0, 1.19),
+            (1.0 / 0.5, 0.819),
+            (1.0 / 0.1, 0.526),
+        ] {
+            let c = coefficients(g, 0.25);
+            assert!(
+                (c.c33 - r33).abs() < 1e-9,
+                "a/b {g}: C33 {} vs {r33}",
+                c.c33
+            );
+        }
+        // The tabulated C33 falls monotonically with a/b at every ν (a check against slips in the
+        // transcription).
+        for nu in [0.0, 0.25, 0.5] {
+            let mut prev = f64::INFINITY;
+            for &g in G_NODES.iter() {
+                let c = coefficients(g, nu).c33;
+                assert!(c < prev, "ν {nu}, a/b {g}: {c} !< {prev}");
+                prev = c;
+            }
         }
     }
 

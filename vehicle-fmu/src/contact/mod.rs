@@ -152,6 +152,10 @@ pub struct ContactSettings {
     /// Add the yaw-angle term −Δθz cos γ to the lateral creepage (classical kinematic coupling; the
     /// paper's eq. 5b omits it, so default false).
     pub yaw_angle_creepage: bool,
+    /// Viscous damping of each wheel's normal contact, N·s/m, acting on the rate of the normal
+    /// approach (PerWheelHertz law only). Stands for the rail pad and track damping the rigid
+    /// rail of A7–A8 leaves out; 0 = pure Hertz spring.
+    pub normal_damping: f64,
 }
 
 impl Default for ContactSettings {
@@ -171,6 +175,7 @@ impl Default for ContactSettings {
             dy_max: 0.015,
             dy_step: 0.000_05,
             yaw_angle_creepage: false,
+            normal_damping: 0.0,
         }
     }
 }

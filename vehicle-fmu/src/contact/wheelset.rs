@@ -271,8 +271,11 @@ impl WheelsetContact {
                 for (i, c) in g.contact.iter().enumerate() {
                     let dv = (g.dz_hat - s.dz) + c.y_wheelset * (g.droll_hat - s.drx);
                     let dn = dv * c.gamma.cos();
+                    // Rate of approach along the normal (the slow change of Δẑ, Δθ̂ with Δy is
+                    // left out): the damper acts only while the wheel is in contact.
+                    let dn_dot = -(s.dz_dot + c.y_wheelset * s.drx_dot) * c.gamma.cos();
                     n[i] = if dn > 0.0 {
-                        c.k_hertz * dn.powf(1.5)
+                        c.k_hertz * dn.powf(1.5) + set.normal_damping * dn_dot
                     } else {
                         0.0
                     };

@@ -51,6 +51,10 @@ pub struct ContactConfig {
     pub young_modulus_pa: f64,
     /// Poisson's ratio of wheel and rail steel, dimensionless.
     pub poisson_ratio: f64,
+    /// Viscous damping of each wheel's normal contact, N·s/m (rail pad and track damping that
+    /// the rigid rail leaves out; see resources/ice3.md). Optional, default 0.
+    #[serde(default)]
+    pub normal_damping_n_s_per_m: f64,
 }
 
 /// Reference from the running order to a car type.

@@ -107,6 +107,14 @@ impl TrainConfig {
                 "must lie in (0, 0.5)",
             ));
         }
+        let cn = c.normal_damping_n_s_per_m;
+        if !(cn.is_finite() && cn >= 0.0) {
+            return Err(bad(
+                "contact.normal_damping_n_s_per_m".into(),
+                cn,
+                "must be finite and >= 0",
+            ));
+        }
         if self.car_types.is_empty() {
             return Err(TrainConfigError::Invalid {
                 file: file.to_string(),

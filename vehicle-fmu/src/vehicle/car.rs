@@ -82,11 +82,6 @@ pub enum CarStepError {
     Singular,
 }
 
-/// Lagged normal forces [left, right] of the four wheelsets, N.
-type Lags = [[f64; 2]; WHEELSETS];
-/// Contact forces, the lags they used and the generalized contact force vector.
-type StaticEval = ([WheelsetForces; WHEELSETS], Lags, CarVector);
-
 /// Cached factorised Newton matrix.
 #[derive(Debug, Clone)]
 struct Factor {
@@ -105,6 +100,9 @@ pub struct Car {
     pub first_wheelset: usize,
     pub state: CarState,
     factor: Option<Factor>,
+    /// Static equilibrium on the undeformed straight track (first `solve_static` with zero inputs):
+    /// the reference the static solve starts from on a displaced track.
+    pub(super) straight: Option<CarVector>,
 }
 
 /// Relative state of wheelset `w` against the track (paper eq. 3) from the car's q, v.
@@ -130,7 +128,7 @@ pub fn relative_state(
 }
 
 #[inline]
-fn generalized(f: &WheelsetForces) -> [f64; WHEELSET_DOFS] {
+pub(super) fn generalized(f: &WheelsetForces) -> [f64; WHEELSET_DOFS] {
     [f.fy, f.fz, f.mx, f.mz]
 }
 
@@ -148,141 +146,13 @@ impl Car {
             first_wheelset,
             state: CarState::zero(),
             factor: None,
+            straight: None,
         }
     }
 
     /// Forget the cached Newton matrix (after a restore or a change of settings).
     pub fn invalidate_jacobian(&mut self) {
         self.factor = None;
-    }
-
-    /// Static equilibrium on the track at time t (paper §3: the run starts without a start-up
-    /// transient): K q = weight + contact forces(q) with zero velocities, the anti-yaw dashpots
-    /// relaxed and the lagged normal forces iterated to consistency. Full Newton with the numerical
-    /// contact Jacobian.
-    pub fn solve_static(
-        &mut self,
-        contact: &WheelsetContact,
-        inputs: &[TrackInput],
-        t: f64,
-        tolerance: f64,
-    ) -> Result<(), CarStepError> {
-        let m = &self.model;
-        let mut q = CarVector::zeros();
-        let v = CarVector::zeros();
-        let mut tracks = [TrackKinematics::default(); WHEELSETS];
-        for w in 0..WHEELSETS {
-            // Rates are ignored: the static problem is the quasi-static one at time t.
-            let tk = inputs[w].at(t);
-            tracks[w] = TrackKinematics {
-                vy: 0.0,
-                vz: 0.0,
-                wx: 0.0,
-                ..tk
-            };
-            let o = wheelset(w);
-            q[o] = tracks[w].y;
-            q[o + 1] = tracks[w].z + contact.static_dz();
-            q[o + 2] = tracks[w].rx;
-            q[o + 3] = tracks[w].rz;
-        }
-        // In the static problem the lag has no meaning: the normal forces are iterated to
-        // consistency with the state at every evaluation, so that F_c(q) is a plain function.
-        let consistent = |q: &CarVector, prev: &Lags| -> Result<StaticEval, CarStepError> {
-            let mut forces = [WheelsetForces::default(); WHEELSETS];
-            let mut lag = *prev;
-            let mut fc = CarVector::zeros();
-            for w in 0..WHEELSETS {
-                let s = relative_state(q, &v, w, &tracks[w], 0.0);
-                let err = |error| CarStepError::Contact { wheelset: w, error };
-                let mut f = contact.forces(&s, lag[w]).map_err(err)?;
-                for _ in 0..3 {
-                    lag[w] = f.normal;
-                    f = contact.forces(&s, lag[w]).map_err(err)?;
-                }
-                forces[w] = f;
-                fc.fixed_rows_mut::<WHEELSET_DOFS>(wheelset(w))
-                    .copy_from_slice(&generalized(&f));
-            }
-            Ok((forces, lag, fc))
-        };
-        let (mut forces, mut prev_n, mut fc) =
-            consistent(&q, &[contact.static_normal(); WHEELSETS])?;
-        let mut r = m.stiffness * q - m.gravity - fc;
-        let force_tolerance = 1e-12 * m.gravity.amax();
-        let mut converged = false;
-        let mut last = f64::INFINITY;
-        const MAX_ITERATIONS: usize = 200;
-        for _ in 0..MAX_ITERATIONS {
-            // Regularisation by a pseudo-mass M·ω_r² (ω_r = 2π·0.01 rad/s): the paper's eq. 7b roll
-            // law has a zero tangent at Δθ = Δθ̂, so the symmetric static problem has a (near-)zero
-            // stiffness direction. The residual is unchanged, so the converged q is exact; the other
-            // directions (stiffness ≥ 1e5) barely slow down.
-            let omega_r = 2.0 * std::f64::consts::PI * 0.01;
-            let mut j = m.stiffness + CarMatrix::from_diagonal(&(m.mass * (omega_r * omega_r)));
-            for w in 0..WHEELSETS {
-                let block = contact_jacobian(
-                    contact, &q, &v, w, &tracks[w], 0.0, prev_n[w], 0.0, &forces[w],
-                )
-                .map_err(|error| CarStepError::Contact { wheelset: w, error })?;
-                let o = wheelset(w);
-                let mut sub = j.fixed_view_mut::<WHEELSET_DOFS, WHEELSET_DOFS>(o, o);
-                sub -= block;
-            }
-            let mut dq = -r;
-            if !LU::new(j).solve_mut(&mut dq) {
-                return Err(CarStepError::Singular);
-            }
-            // Backtracking on the residual norm: the roll law x^{3/2} and the kinks of the contact
-            // geometry make full Newton steps cycle near the solution.
-            let mut alpha = 1.0;
-            let accepted = loop {
-                let q_try = q + alpha * dq;
-                let (f_t, n_t, fc_t) = consistent(&q_try, &prev_n)?;
-                let r_t = m.stiffness * q_try - m.gravity - fc_t;
-                if r_t.norm() <= r.norm() || alpha < 1.0 / 1024.0 {
-                    break (q_try, f_t, n_t, fc_t, r_t);
-                }
-                alpha *= 0.5;
-            };
-            (q, forces, prev_n, fc, r) = accepted;
-            last = alpha * dq.amax();
-            if last < tolerance || r.amax() < force_tolerance {
-                converged = true;
-                break;
-            }
-        }
-        if !converged {
-            return Err(CarStepError::NoConvergence {
-                iterations: MAX_ITERATIONS,
-                correction: last,
-            });
-        }
-        let mut contact_input = [WheelsetRelativeState::default(); WHEELSETS];
-        for (w, ci) in contact_input.iter_mut().enumerate() {
-            *ci = relative_state(&q, &v, w, &tracks[w], 0.0);
-        }
-        // `prev_n` is the lag the final forces were evaluated with (kept for bitwise recomputation);
-        // the next step lags on `forces[w].normal`, consistent with it to the fixed-point iteration.
-        let residual = m.gravity + fc - m.stiffness * q;
-        let a = residual.component_div(&m.mass);
-        let mut dashpot = [0.0; ANTI_YAW_PER_CAR];
-        for (d, ay) in dashpot.iter_mut().zip(m.anti_yaw.iter()) {
-            // Relaxed: dashpot elongation equals the element elongation, no force.
-            *d = ay.elongation.dot(&q);
-        }
-        self.state = CarState {
-            q,
-            v,
-            a,
-            dashpot,
-            contact_force: fc,
-            contact: forces,
-            contact_input,
-            contact_lag: prev_n,
-        };
-        self.factor = None;
-        Ok(())
     }
 
     /// Replace the displacements and velocities (e.g. an initial perturbation) and make the
@@ -526,7 +396,7 @@ impl Car {
 /// total with respect to the end displacement: a displacement perturbation δ also moves the
 /// Newmark velocity by `dv_dq`·δ, so the block is K_c + dv_dq·C_c in one evaluation per column.
 #[allow(clippy::too_many_arguments)]
-fn contact_jacobian(
+pub(super) fn contact_jacobian(
     contact: &WheelsetContact,
     q: &CarVector,
     v: &CarVector,

@@ -8,6 +8,7 @@
 
 pub mod car;
 pub mod state_bytes;
+pub mod statics;
 pub mod track;
 
 pub use car::{Car, CarState, CarStepError, JacobianUpdate, NewtonControl};
@@ -36,14 +37,18 @@ pub struct VehicleSettings {
     pub friction: Option<f64>,
     /// Normal contact law. Default: one Hertz spring per wheel (`PerWheelHertz`, same vertical law
     /// as paper eq. 7a). The paper's eq. 7b roll law k_θ|Δθ̂ − Δθ|^{3/2} has a zero tangent at its
-    /// equilibrium: the static problem then stalls in Newton whenever the track differs from wheelset
-    /// to wheelset (a deformed bridge at t = 0), and the car has no linearisation in roll. `PaperEq7`
-    /// remains selectable.
+    /// equilibrium: the car has no linearisation in roll (no eigenvalue analysis), and the static
+    /// solve on a deformed track may only reach the stall tolerance of `statics` instead of
+    /// round-off. The paper gives no k_θ either. `PaperEq7` remains selectable; argument in
+    /// docs/contact.md ("Defaults of the vehicle").
     pub normal_law: NormalLaw,
-    /// Include the yaw-angle term −Δθz cos γ in the lateral creepage (the classical kinematic
-    /// coupling of Wickens/Kalker). The paper's printed eq. 5b omits it (default false, as the paper);
-    /// without it a yawed wheelset feels no lateral creep, so there is no kinematic oscillation
-    /// (Klingel) and no hunting.
+    /// Include the yaw-angle term −Δθz cos γ in the lateral creepage (the kinematic yaw–lateral
+    /// coupling of a rolling wheelset: a wheelset yawed by Δθz rolling at v slides sideways at
+    /// −v Δθz at its contacts). Default **true**, a documented
+    /// departure from the paper's printed eq. 5b, which omits it: without it a yawed wheelset feels
+    /// no lateral creep, so there is no kinematic oscillation (Klingel) and no nosing, which the
+    /// paper sets out to model (abstract, §1). Argument and measured consequences in
+    /// docs/contact.md ("Defaults of the vehicle").
     pub yaw_angle_creepage: bool,
     /// Largest internal step, s; a communication step is split into equal steps not above it.
     pub max_internal_step: f64,
@@ -56,7 +61,8 @@ pub struct VehicleSettings {
 }
 
 impl Default for VehicleSettings {
-    /// 350 km/h (the paper's case), FASTSIM table, 1 ms internal step, α = −0.05.
+    /// 350 km/h (the paper's case), FASTSIM table, 1 ms internal step, α = −0.05, one Hertz spring
+    /// per wheel, yaw-angle creepage on.
     fn default() -> Self {
         Self {
             speed: 350.0 / 3.6,
@@ -64,7 +70,7 @@ impl Default for VehicleSettings {
             method: TangentialMethod::Table,
             friction: None,
             normal_law: NormalLaw::PerWheelHertz,
-            yaw_angle_creepage: false,
+            yaw_angle_creepage: true,
             max_internal_step: 1.0e-3,
             alpha: -0.05,
             newton: NewtonControl {
@@ -323,7 +329,9 @@ impl Train {
     }
 
     /// Re-solve the static equilibrium at the current time against the current track inputs
-    /// (call after setting the inputs at t = 0, before the first step).
+    /// (call after setting the inputs at t = 0, before the first step). Starts from the
+    /// straight-track equilibrium moved with the track; robust for laterally and vertically
+    /// displaced tracks (see `statics`).
     pub fn equilibrate(&mut self) -> Result<(), VehicleError> {
         let t = self.time;
         let tol = 1.0e-10;
@@ -541,6 +549,7 @@ fn build_contact(
         method: settings.method,
         normal_law: settings.normal_law,
         yaw_angle_creepage: settings.yaw_angle_creepage,
+        normal_damping: c.normal_damping_n_s_per_m,
         static_wheel_load: wheel_load,
         nominal_radius: r0,
         ..ContactSettings::default()
