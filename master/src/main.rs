@@ -26,6 +26,10 @@ enum Command {
     Geometry(commands::geometry::GeometryArgs),
     /// Evaluate the tangential contact problem alone and print forces as JSON.
     Contact(commands::contact::ContactArgs),
+    /// Reproduce the paper: scenario matrix per speed, checks, figures, report.
+    Paper(commands::paper::PaperArgs),
+    /// Partitioned-versus-monolithic convergence study of a scenario.
+    Compare(commands::compare::CompareArgs),
 }
 
 fn main() {
@@ -36,6 +40,8 @@ fn main() {
         Command::Modes(a) => commands::modes::run(a),
         Command::Geometry(a) => commands::geometry::run(a),
         Command::Contact(a) => commands::contact::run(a),
+        Command::Paper(a) => commands::paper::run(a),
+        Command::Compare(a) => commands::compare::run(a),
     };
     if let Err(e) = result {
         eprintln!("viaduct: error: {e}");

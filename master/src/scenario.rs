@@ -118,6 +118,22 @@ pub struct ScenarioFile {
     pub sequence: Option<Vec<String>>,
     #[serde(default)]
     pub output: OutputConfig,
+    /// `partitioned` (default: the FMUs coupled by `coupling`) or `monolithic` (both models
+    /// linked as libraries, the coupled step solved by Newton; see `crate::monolithic`).
+    #[serde(default)]
+    pub solver: Solver,
+    /// Newton settings of the monolithic solver.
+    #[serde(default)]
+    pub monolithic: crate::monolithic::MonolithicConfig,
+}
+
+/// Which solver runs a scenario (summary.json `solver`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Solver {
+    #[default]
+    Partitioned,
+    Monolithic,
 }
 
 /// A coupling file with where it came from.
@@ -256,6 +272,7 @@ impl Scenario {
         if f.output.every == 0 {
             return Err("output.every = 0: must be at least 1".into());
         }
+        f.monolithic.validate()?;
         f.coupling.validate()
     }
 
@@ -404,7 +421,8 @@ impl Scenario {
                     // the file exists there (e.g. `config`), else pass as written.
                     let p = self.base_dir.join(s);
                     Some(StartValue::String(if !s.is_empty() && p.exists() {
-                        p.display().to_string()
+                        // Absolute: the FMU resolves a relative path in its resources.
+                        std::path::absolute(&p).unwrap_or(p).display().to_string()
                     } else {
                         s.clone()
                     }))

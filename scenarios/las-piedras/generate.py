@@ -1,5 +1,7 @@
 #!/usr/bin/env python3
-"""Write the Las Piedras coupling files (paper section 3.1 scenarios) for 250, 300 and 350 km/h.
+"""Write the Las Piedras coupling files (paper section 3.1 scenarios) for 250, 300 and 350 km/h:
+moving-loads (1), rigid-irregular (2a), virtual-path (2b, after 1), coupled (3a),
+coupled-irregular (3b). `viaduct paper` uses the 350 km/h files as templates for any speed.
 
     python3 scenarios/las-piedras/generate.py
 
@@ -18,6 +20,12 @@ DECK_LENGTH_M = 1209.0  # paper section 3: total length of the Las Piedras viadu
 X_FRONT_START_M = -20.0  # front wheelset 20 m before the start abutment (rigid track)
 CLEARANCE_M = 20.0  # run on until the last wheelset is 20 m past the end abutment
 FMU_DIR = "../../target/fmu"
+# Track irregularities of scenarios 1, 2a, 2b (through 1) and 3b: a settings file shipped in the
+# bridge FMU's resources (bridge-fmu/resources/), format in bridge-fmu/src/irregularity/settings.rs.
+IRREGULARITY = "erri-b176-low.json"
+# Vehicle runs record every second macro step (2 ms): at 350 km/h that is 0.19 m of track, about
+# ten samples in the 2 m sliding window of the EN 14363 checks (viaduct paper).
+VEHICLE_OUTPUT_EVERY = 2
 
 
 def axles():
@@ -66,14 +74,21 @@ def moving_loads(kmh):
     return {
         "name": f"las-piedras-moving-loads-{kmh}",
         "description": f"Paper scenario 1: bridge only, ICE 3 axle loads moving at {kmh} km/h. Its "
-        "timeseries.csv records the track kinematics per wheelset: the virtual path of scenario 2b.",
+        "timeseries.csv records the track kinematics per wheelset at every step (1 ms, 0.097 m at "
+        "350 km/h, about 31 samples per 3 m wavelength): the virtual path of scenario 2b. The "
+        "bridge FMU adds the track irregularities to these outputs (not to the deck monitors), so "
+        "that 2b is the virtual path with irregularities added, as in the paper.",
         "speed_kmh": kmh,
-        "time": {"start": 0.0, "stop": stop_time(v), "step": 0.002},
+        # 1 ms, the step of 2b: the playback then samples the recording at its own rows, and
+        # the vehicle interpolates linearly over 0.097 m of track at 350 km/h (amplitude error
+        # of the linear interpolant (pi h / lambda)^2 / 2 = 0.5 % at the shortest 3 m wavelength).
+        "time": {"start": 0.0, "stop": stop_time(v), "step": 0.001},
         "components": [
             {"name": "loads", "source": "moving_loads", "speed_kmh": kmh,
              "x0_m": [round(X_FRONT_START_M - o, 6) for o, _ in AXLES],
              "axle_load_n": [p for _, p in AXLES]},
-            {"name": "bridge", "fmu": f"{FMU_DIR}/bridge.fmu"},
+            {"name": "bridge", "fmu": f"{FMU_DIR}/bridge.fmu",
+             "parameters": {"irregularity": IRREGULARITY}},
         ],
         "connections": [{"from": f"loads.wheelset[k].{q}", "to": f"bridge.wheelset[k].{q}"}
                         for q in ("x", "Fy", "Fz", "Mx")],
@@ -87,7 +102,8 @@ def virtual_path(kmh):
     return {
         "name": f"las-piedras-virtual-path-{kmh}",
         "description": f"Paper scenario 2b: the vehicle alone at {kmh} km/h on the recorded track "
-        f"kinematics of scenario 1 (run las-piedras-moving-loads-{kmh}.json first).",
+        f"kinematics of scenario 1, irregularities included (run las-piedras-moving-loads-{kmh}.json "
+        "first).",
         "speed_kmh": kmh,
         "time": {"start": 0.0, "stop": stop_time(v), "step": 0.001},
         "components": [
@@ -99,25 +115,32 @@ def virtual_path(kmh):
         "connections": [{"from": f"path.track[k].{q}", "to": f"vehicle.track[k].{q}"}
                         for q in ("y", "z", "rx", "rz", "vy", "vz", "wx")],
         "coupling": {"order": "gauss-seidel", "mode": "explicit", "predictor": 0},
+        "output": {"every": VEHICLE_OUTPUT_EVERY},
     }
 
 
-def coupled(kmh, irregular):
+def coupled(kmh, irregular, bridge_params=None):
     v = kmh / 3.6
     tag = "3b" if irregular else "3a"
+    if bridge_params is None:
+        bridge_params = {"irregularity": IRREGULARITY} if irregular else {}
+    output = {"every": VEHICLE_OUTPUT_EVERY}
+    if not irregular:
+        output["monitor"] = ["vehicle.monitor.*", "bridge.monitor.*", "bridge.track[*].rz"]
     return {
         "name": f"las-piedras-coupled{'-irregular' if irregular else ''}-{kmh}",
         "description": f"Paper scenario {tag}: bridge and vehicle FMUs coupled at {kmh} km/h, "
         + ("with" if irregular else "without")
         + " track alignment irregularities (implicit Gauss-Seidel, IQN-ILS)."
-        + (" The irregularities come from the bridge FMU's config; while the bridge FMU does not"
-           " read any yet, this runs as scenario 3a." if irregular else ""),
+        + (f" Irregularities: bridge FMU parameter irregularity = {IRREGULARITY}." if irregular
+           else " Records the track yaw track[k].rz: with a perfect track it is the deck's"
+           " horizontal rotation under the wheelsets (EN 1990 A2 check of viaduct paper)."),
         "speed_kmh": kmh,
         "time": {"start": 0.0, "stop": stop_time(v), "step": 0.001},
         "components": [
             {"name": "vehicle", "fmu": f"{FMU_DIR}/vehicle.fmu",
              "parameters": {"speed": round(v, 9), "x0": X_FRONT_START_M}},
-            {"name": "bridge", "fmu": f"{FMU_DIR}/bridge.fmu"},
+            {"name": "bridge", "fmu": f"{FMU_DIR}/bridge.fmu", "parameters": bridge_params},
         ],
         "connections": COUPLED_CONNECTIONS,
         "coupling": {
@@ -128,8 +151,21 @@ def coupled(kmh, irregular):
                              "reuse_windows": 8, "filter": 1e-8},
         },
         "sequence": ["vehicle", "bridge"],
-        "output": {"every": 5},
+        "output": output,
     }
+
+
+def rigid_irregular(kmh):
+    """Paper scenario 2a: the vehicle on rigid track with irregularities. The bridge FMU with
+    structure "rigid" supplies the irregular track (no deformation); the coupling is the same
+    implicit scheme as 3a/3b, which converges at once since the track depends on x only."""
+    doc = coupled(kmh, True, {"structure": "rigid", "irregularity": IRREGULARITY})
+    doc["name"] = f"las-piedras-rigid-irregular-{kmh}"
+    doc["description"] = (
+        f"Paper scenario 2a: the vehicle at {kmh} km/h on a rigid track with irregularities (bridge "
+        f"FMU structure = rigid, irregularity = {IRREGULARITY}), coupled as 3a/3b."
+    )
+    return doc
 
 
 def main():
@@ -139,6 +175,7 @@ def main():
         files[f"virtual-path-{kmh}.json"] = virtual_path(kmh)
         files[f"coupled-{kmh}.json"] = coupled(kmh, False)
         files[f"coupled-irregular-{kmh}.json"] = coupled(kmh, True)
+        files[f"rigid-irregular-{kmh}.json"] = rigid_irregular(kmh)
     for name, doc in sorted(files.items()):
         with open(os.path.join(HERE, name), "w") as f:
             json.dump(doc, f, indent=2)

@@ -3,8 +3,10 @@
 /// Result of a subcommand: any error is printed by `main` and exits with status 1.
 pub type CmdResult = Result<(), Box<dyn std::error::Error + Send + Sync>>;
 
+pub mod compare;
 pub mod contact;
 pub mod geometry;
 pub mod modes;
 pub mod pack;
+pub mod paper;
 pub mod run;

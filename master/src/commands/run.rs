@@ -143,6 +143,12 @@ pub fn run_scenario(
         .unwrap_or_else(|| PathBuf::from("out").join(&name));
     std::fs::create_dir_all(&out_dir)
         .map_err(|e| format!("{}: cannot create: {e}", out_dir.display()))?;
+    if scenario.file.solver == crate::scenario::Solver::Monolithic {
+        let verbose = progress != Progress::Quiet;
+        let summary = crate::monolithic::run::run(&scenario, &out_dir, verbose, stop, wall)?;
+        write_summary(&out_dir, &summary)?;
+        return Ok(RunReport { out_dir, summary });
+    }
     let mut built = match scenario.build() {
         Ok(b) => b,
         Err(e) => {

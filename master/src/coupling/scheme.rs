@@ -190,6 +190,8 @@ pub struct Coupler {
     t_end: f64,
     step: u64,
     initialized: bool,
+    /// Normalised residual of each pass of the last window (for convergence plots).
+    history: Vec<f64>,
 }
 
 impl Coupler {
@@ -297,6 +299,7 @@ impl Coupler {
             t_end,
             step: 0,
             initialized: false,
+            history: Vec::with_capacity(64),
         })
     }
 
@@ -474,7 +477,9 @@ impl Coupler {
             }
             if k == 1 {
                 stats.residual_first = m.normalised;
+                self.history.clear();
             }
+            self.history.push(m.normalised);
             if !m.finite {
                 return Err(CouplingError::NonFinite {
                     step: stats.step,
@@ -515,6 +520,11 @@ impl Coupler {
         stats.wall_participants_s = wall;
         stats.wall_step_s = t_step.elapsed().as_secs_f64();
         Ok(stats)
+    }
+
+    /// Normalised residual (≤ 1 = within tolerance) of each pass of the last window.
+    pub fn residual_history(&self) -> &[f64] {
+        &self.history
     }
 
     /// Read the monitored outputs at the current time.

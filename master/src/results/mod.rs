@@ -4,7 +4,9 @@
 
 mod csv;
 pub mod figures;
+pub mod loglog;
 mod png;
+pub use png::Plot;
 pub mod summary;
 
 pub use csv::{StatsWriter, TimeSeriesWriter};

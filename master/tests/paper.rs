@@ -1,0 +1,200 @@
+//! `viaduct paper --reduced` end to end: the paper's matrix (1, 2a, 2b, 3a, 3b) on the three-span
+//! test bridge with the first car of the ICE 3 (FMUs packed for K = 4 wheelsets), a 2 ms step over
+//! 0.2 s, at 350 km/h plus a sweep over 300 and 350 km/h. Checks the report's structure (every run, figure,
+//! check and comparison row present) and that every check has a finite value with its source.
+
+use std::path::{Path, PathBuf};
+use std::sync::OnceLock;
+
+use master::commands::pack::{run as pack, PackArgs};
+use master::commands::paper::{options, PaperArgs};
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .unwrap()
+        .to_path_buf()
+}
+
+/// bridge.fmu (default config: the three-span test bridge, monitor point span2_mid) and
+/// vehicle.fmu, both for four wheelsets, packed once per test process.
+fn packed() -> PathBuf {
+    static DIR: OnceLock<PathBuf> = OnceLock::new();
+    DIR.get_or_init(|| {
+        let dir = std::env::temp_dir().join(format!("viaduct-paper-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        pack(PackArgs {
+            out: Some(dir.clone()),
+            wheelsets: 4,
+            bridge: Some(root().join("bridge-fmu/resources/test-3span.json")),
+            write_model_descriptions: false,
+        })
+        .unwrap_or_else(|e| panic!("viaduct pack --wheelsets 4 --bridge test-3span.json: {e}"));
+        dir
+    })
+    .clone()
+}
+
+fn args(fmus: &Path, out: &Path) -> PaperArgs {
+    PaperArgs {
+        out: out.to_path_buf(),
+        speeds: vec![350.0],
+        jobs: Some(2),
+        sweep: Some("300:350:50".into()),
+        sweep_scenarios: vec!["1".into(), "3b".into()],
+        reduced: true,
+        scenarios: root().join("scenarios/las-piedras"),
+        fmu_dir: fmus.to_path_buf(),
+        point: None,
+        car: None,
+        wheelset: None,
+        quiet: true,
+    }
+}
+
+#[test]
+fn reduced_paper_report_has_every_run_figure_and_check() {
+    let fmus = packed();
+    let out = fmus.join("paper");
+    let o = options(&args(&fmus, &out)).unwrap();
+    let r = master::paper::run(&o).unwrap();
+    let j: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&r.report_json).unwrap()).unwrap();
+    let md = std::fs::read_to_string(&r.report_md).unwrap();
+
+    // Runs: the 5 scenarios at 350 km/h plus the sweep's 1 and 3b at 300 (350 shared).
+    let runs = j["runs"].as_array().unwrap();
+    assert_eq!(
+        runs.len(),
+        7,
+        "{}",
+        serde_json::to_string_pretty(&j["runs"]).unwrap()
+    );
+    for run in runs {
+        assert_eq!(run["completed"], true, "{}: {}", run["key"], run["error"]);
+        assert!(
+            run["steps"].as_u64().unwrap() == 100,
+            "{}: 0.2 s / 2 ms",
+            run["key"]
+        );
+    }
+    // Every check has a finite value, a limit, a source; nothing is left unevaluated.
+    assert_eq!(
+        j["checks_summary"]["missing"].as_array().unwrap().len(),
+        0,
+        "{}",
+        j["checks_summary"]["missing"]
+    );
+    let mut ids = std::collections::BTreeSet::new();
+    let all_checks = runs
+        .iter()
+        .flat_map(|r| r["numbers"]["checks"].as_array().unwrap().iter())
+        .chain(j["static_checks"].as_array().unwrap().iter());
+    for c in all_checks {
+        assert!(c["value"].as_f64().is_some_and(f64::is_finite), "{c}");
+        assert!(c["limit"].as_f64().is_some_and(|l| l > 0.0), "{c}");
+        assert!(c["passed"].is_boolean() && !c["source"].as_str().unwrap().is_empty());
+        ids.insert(c["id"].as_str().unwrap().to_string());
+    }
+    for id in [
+        "en1990.lateral_frequency",
+        "en1990.lateral_deflection",
+        "en1990.horizontal_rotation",
+        "en1990.vertical_comfort",
+        "en14363.carbody_lateral",
+        "en14363.track_shift_force",
+        "en14363.derailment",
+    ] {
+        assert!(ids.contains(id), "check {id} missing: {ids:?}");
+    }
+    // Per scenario the checks that apply: bridge runs the deflection, vehicle runs four.
+    let n_checks = |key: &str| {
+        runs.iter().find(|r| r["key"] == key).unwrap()["numbers"]["checks"]
+            .as_array()
+            .unwrap()
+            .len()
+    };
+    assert_eq!(n_checks("1-350"), 1);
+    assert_eq!(n_checks("2a-350"), 4);
+    assert_eq!(n_checks("2b-350"), 4);
+    assert_eq!(n_checks("3a-350"), 6); // deflection, rotation and the four vehicle checks
+    assert_eq!(n_checks("3b-350"), 5);
+    // The static axle load of the ICE 3 end car gives the Prud'homme limit 10 + P/3 kN with
+    // P = (47.8 + 2·3.5 + 4·1.8) t · g / 4 (reference-values.md, ICE 3 masses).
+    let ts = runs.iter().find(|r| r["key"] == "3b-350").unwrap()["numbers"]["checks"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|c| c["id"] == "en14363.track_shift_force")
+        .unwrap()
+        .clone();
+    let g = 9.81; // vehicle-fmu/resources/ice3.json gravity
+    let p = (47_800.0 + 2.0 * 3_500.0 + 4.0 * 1_800.0) * g / 4.0;
+    assert!(
+        (ts["limit"].as_f64().unwrap() - (10e3 + p / 3.0)).abs() < 50.0,
+        "{ts}"
+    );
+    // The test bridge's lowest lateral frequency is reported (the check compares it with 1.2 Hz).
+    assert!(j["bridge"]["first_lateral_frequency_hz"].as_f64().unwrap() > 0.0);
+    // Figures 7, 10 (three), 11, 12 and the three sweep plots, each a PNG on disk.
+    let figs: Vec<&str> = j["figures"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|f| f["file"].as_str().unwrap())
+        .collect();
+    for f in [
+        "fig10_uy.png",
+        "fig10_uz.png",
+        "fig10_rx.png",
+        "fig11_carbody_ay.png",
+        "fig12_wheel_Y.png",
+        "fig7_profile.png",
+        "fig7_psd_fit.png",
+        "sweep_deck_uy.png",
+        "sweep_carbody_ay.png",
+        "sweep_wheel_Y.png",
+    ] {
+        assert!(figs.contains(&f), "figure {f} missing: {figs:?}");
+        let bytes = std::fs::read(out.join(f)).unwrap();
+        assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n", "{f}");
+        assert!(
+            md.contains(&format!("]({f})")),
+            "report.md does not show {f}"
+        );
+    }
+    // Figure 10 shows three scenarios, figure 11 four.
+    let fig = |name: &str| {
+        j["figures"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|f| f["file"] == name)
+            .unwrap()["signals"]
+            .as_array()
+            .unwrap()
+            .len()
+    };
+    assert_eq!(fig("fig10_uy.png"), 3);
+    assert_eq!(fig("fig11_carbody_ay.png"), 4);
+    // The table against the paper: five rows at 350 km/h, each with our value and a sentence.
+    assert_eq!(j["paper_comparison"]["speed_kmh"], 350.0);
+    let rows = j["paper_comparison"]["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), 5);
+    for row in rows {
+        assert!(row["ours"].as_f64().is_some_and(f64::is_finite), "{row}");
+        assert!(row["comment"].as_str().unwrap().len() > 40, "{row}");
+    }
+    // The sweep: two speeds for scenarios 1 and 3b.
+    assert_eq!(j["sweep"]["3b"]["speed_kmh"].as_array().unwrap().len(), 2);
+    for section in [
+        "## Bridge",
+        "## Runs",
+        "## Peak responses",
+        "## Safety and comfort checks",
+        "## Against the paper",
+        "## Figures",
+    ] {
+        assert!(md.contains(section), "report.md lacks {section}");
+    }
+}
