@@ -20,6 +20,11 @@ DECK_LENGTH_M = 1209.0  # paper section 3: total length of the Las Piedras viadu
 X_FRONT_START_M = -20.0  # front wheelset 20 m before the start abutment (rigid track)
 CLEARANCE_M = 20.0  # run on until the last wheelset is 20 m past the end abutment
 FMU_DIR = "../../target/fmu"
+# The paper's lateral creepage as printed (eq. 5b, no yaw-angle term). The vehicle FMU's default
+# adds the classical -dtheta_z term; with it this ICE 3 model falls into a wheelset limit cycle at
+# 300-350 km/h once the irregularities disturb it (docs/paper/report.md, vehicle-fmu/resources/ice3.md),
+# which a real ICE 3 does not show. The scenarios follow the paper's model.
+YAW_ANGLE_CREEPAGE = False
 # Track irregularities of scenarios 1, 2a, 2b (through 1) and 3b: a settings file shipped in the
 # bridge FMU's resources (bridge-fmu/resources/), format in bridge-fmu/src/irregularity/settings.rs.
 IRREGULARITY = "erri-b176-low.json"
@@ -110,7 +115,8 @@ def virtual_path(kmh):
             {"name": "path", "source": "playback",
              "file": f"../../out/las-piedras-moving-loads-{kmh}/timeseries.csv", "strip_prefix": "bridge."},
             {"name": "vehicle", "fmu": f"{FMU_DIR}/vehicle.fmu",
-             "parameters": {"speed": round(v, 9), "x0": X_FRONT_START_M}},
+             "parameters": {"speed": round(v, 9), "x0": X_FRONT_START_M,
+                            "yaw_angle_creepage": YAW_ANGLE_CREEPAGE}},
         ],
         "connections": [{"from": f"path.track[k].{q}", "to": f"vehicle.track[k].{q}"}
                         for q in ("y", "z", "rx", "rz", "vy", "vz", "wx")],
@@ -139,7 +145,8 @@ def coupled(kmh, irregular, bridge_params=None):
         "time": {"start": 0.0, "stop": stop_time(v), "step": 0.001},
         "components": [
             {"name": "vehicle", "fmu": f"{FMU_DIR}/vehicle.fmu",
-             "parameters": {"speed": round(v, 9), "x0": X_FRONT_START_M}},
+             "parameters": {"speed": round(v, 9), "x0": X_FRONT_START_M,
+                            "yaw_angle_creepage": YAW_ANGLE_CREEPAGE}},
             {"name": "bridge", "fmu": f"{FMU_DIR}/bridge.fmu", "parameters": bridge_params},
         ],
         "connections": COUPLED_CONNECTIONS,

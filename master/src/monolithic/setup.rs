@@ -226,6 +226,11 @@ fn vehicle_params(s: &Scenario, c: &ComponentSpec) -> Result<VehicleParams, Stri
                 p.friction = (f > 0.0).then_some(f);
             }
             "internal_step" => p.internal_step = real(name, v)?,
+            "yaw_angle_creepage" => {
+                p.yaw_angle_creepage = v
+                    .as_bool()
+                    .ok_or_else(|| format!("parameters.{name} = {v}: must be true or false"))?
+            }
             other => return Err(format!("parameters.{other}: unknown vehicle parameter")),
         }
     }

@@ -114,6 +114,7 @@ pub struct Vrs {
     pub contact_method: u32,
     pub friction: u32,
     pub internal_step: u32,
+    pub yaw_angle_creepage: u32,
     pub track_y: Vec<u32>,
     pub track_z: Vec<u32>,
     pub track_rx: Vec<u32>,
@@ -181,6 +182,12 @@ pub fn table(iface: &Interface) -> (ModelInfo, Vrs) {
         "s",
         "largest internal step of the multibody integrator (a communication step is split in equal \
          steps not above it)",
+    ));
+    let yaw_angle_creepage = info.add(Variable::parameter_boolean(
+        "yaw_angle_creepage",
+        true,
+        "add the yaw-angle term to the lateral creepage (kinematic coupling; the printed paper eq. 5b \
+         omits it: false follows the print); multibody only",
     ));
     let mut per = |point: &str, field: &str, unit: &str, desc: &str, input: bool| -> Vec<u32> {
         (1..=k)
@@ -294,6 +301,7 @@ pub fn table(iface: &Interface) -> (ModelInfo, Vrs) {
         contact_method,
         friction,
         internal_step,
+        yaw_angle_creepage,
         track_y,
         track_z,
         track_rx,
@@ -319,8 +327,8 @@ mod tests {
     fn table_has_the_design_names_and_counts() {
         let (info, vrs) = table(&Interface::with_wheelsets(8));
         info.check().unwrap();
-        // 7 parameters + 7 inputs, 4 outputs and 7 wheel monitors per wheelset + 2 per car.
-        assert_eq!(info.variables.len(), 7 + 8 * (7 + 4 + 7) + 2 * 2);
+        // 8 parameters + 7 inputs, 4 outputs and 7 wheel monitors per wheelset + 2 per car.
+        assert_eq!(info.variables.len(), 8 + 8 * (7 + 4 + 7) + 2 * 2);
         assert_eq!(info.vr("wheelset[8].Fz"), Some(vrs.ws_fz[7]));
         assert_eq!(info.vr("track[1].vy"), Some(vrs.track_vy[0]));
         assert_eq!(info.vr("monitor.car2.ay"), Some(vrs.car_monitors[1][0]));

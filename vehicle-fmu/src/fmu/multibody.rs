@@ -23,6 +23,7 @@ pub fn settings(params: &VehicleParams, t0: f64) -> VehicleSettings {
         method: params.contact_method,
         friction: params.friction,
         max_internal_step: params.internal_step,
+        yaw_angle_creepage: params.yaw_angle_creepage,
         start_time: t0,
         ..VehicleSettings::default()
     }

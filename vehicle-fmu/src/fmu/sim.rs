@@ -89,6 +89,9 @@ pub struct VehicleParams {
     pub friction: Option<f64>,
     /// Largest internal step of the multibody integrator, s (parameter `internal_step`).
     pub internal_step: f64,
+    /// Add the yaw-angle term −Δθz to the lateral creepage (parameter `yaw_angle_creepage`;
+    /// the printed paper eq. 5b omits it; see docs/contact.md "Defaults of the vehicle").
+    pub yaw_angle_creepage: bool,
 }
 
 impl Default for VehicleParams {
@@ -102,6 +105,7 @@ impl Default for VehicleParams {
             contact_method: TangentialMethod::Table,
             friction: None,
             internal_step: super::interface::DEFAULT_INTERNAL_STEP,
+            yaw_angle_creepage: true,
         }
     }
 }

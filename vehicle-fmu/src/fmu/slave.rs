@@ -43,6 +43,7 @@ impl VehicleFmu {
             contact_method: sim::parse_contact_method(vars.string(self.vrs.contact_method))?,
             friction: (friction > 0.0).then_some(friction),
             internal_step: vars.real(self.vrs.internal_step),
+            yaw_angle_creepage: vars.boolean(self.vrs.yaw_angle_creepage),
         })
     }
 
