@@ -42,7 +42,11 @@ pub fn run(args: RunArgs) -> CmdResult {
     };
     let report = run_scenario(&args.scenario, args.out.as_deref(), progress, &INTERRUPTED)?;
     let s = &report.summary;
-    println!(
+    // The results are on disk by now; a closed stdout (`viaduct run … | head`) is no error.
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    let _ = writeln!(
+        out,
         "{}: {} steps, {:.2} iterations per step (max {}), residual max {:.3e}, wall {:.1} s",
         s.scenario,
         s.coupling_stats.steps,
@@ -51,7 +55,8 @@ pub fn run(args: RunArgs) -> CmdResult {
         s.coupling_stats.residual_max,
         s.wall_s
     );
-    println!("results in {}", report.out_dir.display());
+    let _ = writeln!(out, "results in {}", report.out_dir.display());
+    drop(out);
     match &s.error {
         None => Ok(()),
         Some(e) => Err(format!(
