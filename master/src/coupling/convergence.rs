@@ -97,7 +97,8 @@ pub struct Measure {
     pub converged: bool,
     /// max over fields of rms(r_f) / max(abs_f, rel·rms(x̃_f)); ≤ 1 when converged.
     pub normalised: f64,
-    /// max over fields of rms(r_f) / rms(x̃_f) (0 where both are 0).
+    /// max over fields of rms(r_f) / rms(x̃_f), over the fields with rms(x̃_f) > 0 (a field whose
+    /// iterate is all zero has only its absolute tolerance; 0 when no field counts).
     pub relative: f64,
     /// Field with the largest normalised residual.
     pub worst_field: usize,
@@ -189,12 +190,13 @@ impl ConvergenceMeasure {
             } else {
                 f64::INFINITY
             };
-            let rel = if rms_r == 0.0 {
+            // A field whose iterate is exactly zero (e.g. the track rotations of wheelsets all on
+            // rigid ground) has no relative residual: only its absolute tolerance applies, and it is
+            // left out of the relative measure rather than reported as infinite.
+            let rel = if rms_r == 0.0 || rms_x == 0.0 {
                 0.0
-            } else if rms_x > 0.0 {
-                rms_r / rms_x
             } else {
-                f64::INFINITY
+                rms_r / rms_x
             };
             if norm.is_nan() || norm > 1.0 {
                 m.converged = false;
@@ -283,5 +285,31 @@ mod tests {
         assert!((r.relative - 1e-3).abs() < 1e-15);
         let (r, _) = m.measure(&[f64::NAN, 0.0], &[1.0, 1.0]);
         assert!(!r.converged && !r.finite);
+    }
+
+    #[test]
+    fn a_field_with_a_zero_iterate_has_no_relative_residual() {
+        // Field 0 is all zero (x̃ = 0) with a residual inside its absolute tolerance; field 1 has
+        // rms(r)/rms(x̃) = 1e-6. The relative measure is that of field 1, finite (summary.json
+        // cannot hold an infinity), and the step converges on field 0's absolute tolerance.
+        let mut m = ConvergenceMeasure::new(
+            1e-3,
+            vec![
+                Field {
+                    name: "bridge.track[k].rz".into(),
+                    absolute: 1e-8,
+                },
+                Field {
+                    name: "vehicle.wheelset[k].Fz".into(),
+                    absolute: 1.0,
+                },
+            ],
+            vec![0, 0, 1, 1],
+        );
+        let (r, _) = m.measure(&[1e-12, -1e-12, 0.1, -0.1], &[0.0, 0.0, 1e5, -1e5]);
+        assert!(r.converged && r.finite);
+        assert!((r.relative - 1e-6).abs() < 1e-18, "{}", r.relative);
+        // Field 0: 1e-12 / 1e-8 = 1e-4; field 1: 0.1 / max(1, 1e-3 · 1e5) = 1e-3.
+        assert!((r.normalised - 1e-3).abs() < 1e-15, "{}", r.normalised);
     }
 }

@@ -1,7 +1,8 @@
 //! PNG line plots without text (no font is needed): white background, a frame, a dashed zero
 //! line, a 5 × 4 grid, one coloured polyline per signal. The axes' ranges and the signal order go
 //! into `summary.json` (`figures`), which is where a reader finds what the picture shows.
-//! The PNG encoder writes stored (uncompressed) deflate blocks: simple, exact, deterministic.
+//! The PNG encoder deflates the scanlines with flate2 at its best level (deterministic: same image,
+//! same bytes); a 1200 × 600 plot is a few kB instead of 2 MB raw.
 
 use std::io::Write;
 use std::path::Path;
@@ -190,28 +191,16 @@ fn chunk(out: &mut Vec<u8>, kind: &[u8; 4], data: &[u8]) {
     out.extend_from_slice(&crc32(&[kind, data]).to_be_bytes());
 }
 
-/// RGB8 image as PNG (zlib stream of stored deflate blocks, RFC 1950/1951).
+/// RGB8 image as PNG (scanlines with filter 0, zlib stream, RFC 1950/1951).
 fn write_png(path: &Path, w: usize, h: usize, rgb: &[u8]) -> std::io::Result<()> {
     let mut raw = Vec::with_capacity(h * (3 * w + 1));
     for row in rgb.chunks(3 * w) {
         raw.push(0); // filter: none
         raw.extend_from_slice(row);
     }
-    let mut z = vec![0x78, 0x01];
-    let blocks: Vec<&[u8]> = raw.chunks(65535).collect();
-    for (i, b) in blocks.iter().enumerate() {
-        z.push((i + 1 == blocks.len()) as u8);
-        let n = b.len() as u16;
-        z.extend_from_slice(&n.to_le_bytes());
-        z.extend_from_slice(&(!n).to_le_bytes());
-        z.extend_from_slice(b);
-    }
-    let (mut a, mut bsum) = (1u32, 0u32);
-    for &x in &raw {
-        a = (a + x as u32) % 65521;
-        bsum = (bsum + a) % 65521;
-    }
-    z.extend_from_slice(&((bsum << 16) | a).to_be_bytes());
+    let mut encoder = flate2::write::ZlibEncoder::new(Vec::new(), flate2::Compression::best());
+    encoder.write_all(&raw)?;
+    let z = encoder.finish()?;
     let mut png = vec![0x89, b'P', b'N', b'G', 0x0D, 0x0A, 0x1A, 0x0A];
     let mut ihdr = Vec::with_capacity(13);
     ihdr.extend_from_slice(&(w as u32).to_be_bytes());
@@ -247,7 +236,21 @@ mod tests {
         let bytes = std::fs::read(&p).unwrap();
         assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n");
         assert_eq!(&bytes[12..16], b"IHDR");
-        // 100 rows of 1 + 600 bytes in stored blocks, plus headers.
-        assert!(bytes.len() > 100 * 601);
+        // IDAT inflates to 100 rows of a filter byte (0) and 200 RGB pixels, and a mostly white
+        // plot compresses well below its raw size.
+        let n = u32::from_be_bytes(bytes[33..37].try_into().unwrap()) as usize;
+        assert_eq!(&bytes[37..41], b"IDAT");
+        let mut raw = Vec::new();
+        std::io::Read::read_to_end(
+            &mut flate2::read::ZlibDecoder::new(&bytes[41..41 + n]),
+            &mut raw,
+        )
+        .unwrap();
+        assert_eq!(raw.len(), 100 * 601);
+        assert!(raw.chunks(601).all(|row| row[0] == 0));
+        assert!(raw.contains(&255) && bytes.len() < 100 * 601 / 4);
+        // CRC of the IDAT chunk as written.
+        let crc = u32::from_be_bytes(bytes[41 + n..45 + n].try_into().unwrap());
+        assert_eq!(crc, crc32(&[b"IDAT", &bytes[41..41 + n]]));
     }
 }
