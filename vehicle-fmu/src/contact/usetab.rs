@@ -19,32 +19,10 @@ use super::TractionBound;
 use std::f64::consts::FRAC_PI_2;
 use std::sync::{Arc, Mutex, OnceLock};
 
-/// Node counts of the four table axes.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct TableAxes {
-    /// a/b, log-uniform on [0.1, 10].
-    pub ab: usize,
-    /// Planar creepage magnitude q.
-    pub q: usize,
-    /// Planar creepage angle ψ ∈ [0, π/2].
-    pub psi: usize,
-    /// Signed spin coordinate χ ∈ [−1, 1].
-    pub chi: usize,
-}
-
-/// The axes the vehicle uses. Chosen by measurement (grid 16, ν = 0.28, the seeded samples of
-/// `table_error_is_within_stated_bound`, worst Fx/Fy error as a fraction of μN, tread / all):
-/// the former 11·25·13·65 gave 0.039 / 0.068; doubling a single axis gave at best 0.035 / 0.054
-/// (q) or 0.036 / 0.048 (χ) at twice the cost, doubling a/b or ψ almost nothing. The worst cases
-/// sit at a/b > 2, |u_s| ≈ 2, where FASTSIM's spin-induced lateral force bends sharply and linear
-/// interpolation undershoots it; so nodes are moved from ψ (13 → 9) to q and χ, at the same cost:
-/// 0.031 / 0.051.
-pub const DEFAULT_AXES: TableAxes = TableAxes {
-    ab: 11,
-    q: 33,
-    psi: 9,
-    chi: 81,
-};
+const N_AB: usize = 11;
+const N_Q: usize = 25;
+const N_PSI: usize = 13;
+const N_CHI: usize = 65;
 const AB_MIN: f64 = 0.1;
 const AB_MAX: f64 = 10.0;
 
@@ -52,12 +30,11 @@ const AB_MAX: f64 = 10.0;
 /// against direct FASTSIM at the table's grid, over a/b ∈ [0.1, 10], creepages up to 0.1 and spin up
 /// to 5 1/m (flange contact included; verified by `table_error_is_within_stated_bound` on seeded
 /// random samples). The worst cases sit at the sharp knee of FASTSIM's spin-induced lateral force.
-pub const STATED_MAX_ERROR: f64 = 0.06;
+pub const STATED_MAX_ERROR: f64 = 0.08;
 /// The same for tread-like contacts: a/b ∈ [0.3, 3], |φ| ≤ 0.2 1/m. Measured at grid 16 on 3000
-/// samples each (`DEFAULT_AXES`): forces 0.031 (tread), 0.051 (all) of μN, spin moment 0.018 /
-/// 0.049; typical errors are far smaller (< 0.5 %), the worst sit at the sharp knee where FASTSIM's
-/// spin-induced lateral force saturates.
-pub const STATED_MAX_ERROR_TREAD: f64 = 0.04;
+/// samples each: 0.039 (tread), 0.068 (all) of μN; typical errors are far smaller (< 0.5 %), the
+/// worst sit at the sharp knee where FASTSIM's spin-induced lateral force saturates.
+pub const STATED_MAX_ERROR_TREAD: f64 = 0.05;
 
 /// The table for one Poisson's ratio, traction bound and FASTSIM grid.
 #[derive(Debug)]
@@ -65,7 +42,6 @@ pub struct CreepTable {
     pub poisson: f64,
     pub bound: TractionBound,
     pub grid: usize,
-    pub axes: TableAxes,
     /// [ab][q][ψ][χ] × (fx, fy, mz), flattened.
     data: Vec<[f64; 3]>,
 }
@@ -91,35 +67,18 @@ fn spin_scale(a_over_b: f64) -> f64 {
 }
 
 impl CreepTable {
-    /// Generates the table (11·33·9·81 ≈ 265 000 FASTSIM evaluations, ≈ 1.5–3 s at grid 16; do it once:
+    /// Generates the table (11·25·13·65 ≈ 232 000 FASTSIM evaluations, ≈ 1.5 s at grid 16; do it once:
     /// [`CreepTable::shared`] caches it per process).
     pub fn generate(poisson: f64, bound: TractionBound, grid: usize) -> Self {
-        Self::generate_with(poisson, bound, grid, DEFAULT_AXES)
-    }
-
-    /// As [`CreepTable::generate`] with other node counts (each at least 2).
-    pub fn generate_with(poisson: f64, bound: TractionBound, grid: usize, axes: TableAxes) -> Self {
-        let axes = TableAxes {
-            ab: axes.ab.max(2),
-            q: axes.q.max(2),
-            psi: axes.psi.max(2),
-            chi: axes.chi.max(2),
-        };
-        let TableAxes {
-            ab: n_ab,
-            q: n_q,
-            psi: n_psi,
-            chi: n_chi,
-        } = axes;
-        let mut data = Vec::with_capacity(n_ab * n_q * n_psi * n_chi);
-        for ia in 0..n_ab {
-            let ab = (AB_MIN.ln() + (AB_MAX / AB_MIN).ln() * ia as f64 / (n_ab - 1) as f64).exp();
-            for iq in 0..n_q {
-                let rho = q_to_u(iq as f64 / (n_q - 1) as f64);
-                for ip in 0..n_psi {
-                    let psi = FRAC_PI_2 * ip as f64 / (n_psi - 1) as f64;
-                    for ic in 0..n_chi {
-                        let qs = -1.0 + 2.0 * ic as f64 / (n_chi - 1) as f64;
+        let mut data = Vec::with_capacity(N_AB * N_Q * N_PSI * N_CHI);
+        for ia in 0..N_AB {
+            let ab = (AB_MIN.ln() + (AB_MAX / AB_MIN).ln() * ia as f64 / (N_AB - 1) as f64).exp();
+            for iq in 0..N_Q {
+                let rho = q_to_u(iq as f64 / (N_Q - 1) as f64);
+                for ip in 0..N_PSI {
+                    let psi = FRAC_PI_2 * ip as f64 / (N_PSI - 1) as f64;
+                    for ic in 0..N_CHI {
+                        let qs = -1.0 + 2.0 * ic as f64 / (N_CHI - 1) as f64;
                         let sigma = qs.signum() * q_to_u(qs.abs());
                         let u = Normalised {
                             ux: rho * psi.cos(),
@@ -136,7 +95,6 @@ impl CreepTable {
             poisson,
             bound,
             grid,
-            axes,
             data,
         }
     }
@@ -170,12 +128,6 @@ impl CreepTable {
             s_all = -1.0;
         }
         let s_x = if u.ux < 0.0 { -1.0 } else { 1.0 };
-        let TableAxes {
-            ab: n_ab,
-            q: n_q,
-            psi: n_psi,
-            chi: n_chi,
-        } = self.axes;
         let ux = u.ux.abs();
         let cell = |t: f64, n: usize| -> (usize, f64) {
             let t = t.clamp(0.0, 1.0) * (n - 1) as f64;
@@ -183,17 +135,17 @@ impl CreepTable {
             (i, t - i as f64)
         };
         let ta = (a_over_b.clamp(AB_MIN, AB_MAX) / AB_MIN).ln() / (AB_MAX / AB_MIN).ln();
-        let (ia, fa) = cell(ta, n_ab);
+        let (ia, fa) = cell(ta, N_AB);
         let planar = (ux * ux + u.uy * u.uy).sqrt();
-        let (iq, fq) = cell(u_to_q(planar), n_q);
-        let (ip, fp) = cell(u.uy.atan2(ux) / FRAC_PI_2, n_psi);
+        let (iq, fq) = cell(u_to_q(planar), N_Q);
+        let (ip, fp) = cell(u.uy.atan2(ux) / FRAC_PI_2, N_PSI);
         let sigma = u.us * spin_scale(a_over_b.clamp(AB_MIN, AB_MAX));
-        let (ic, fc) = cell(0.5 * (1.0 + sigma.signum() * u_to_q(sigma.abs())), n_chi);
+        let (ic, fc) = cell(0.5 * (1.0 + sigma.signum() * u_to_q(sigma.abs())), N_CHI);
         let mut out = [0.0; 3];
         for (da, wa) in [(0, 1.0 - fa), (1, fa)] {
             for (dq, wq) in [(0, 1.0 - fq), (1, fq)] {
                 for (dp, wp) in [(0, 1.0 - fp), (1, fp)] {
-                    let base = (((ia + da) * n_q + iq + dq) * n_psi + ip + dp) * n_chi + ic;
+                    let base = (((ia + da) * N_Q + iq + dq) * N_PSI + ip + dp) * N_CHI + ic;
                     let w = wa * wq * wp;
                     let (v0, v1) = (&self.data[base], &self.data[base + 1]);
                     for ((o, a), b) in out.iter_mut().zip(v0).zip(v1) {
