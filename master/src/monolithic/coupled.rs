@@ -237,7 +237,7 @@ impl Coupled {
             v_loads: Loads::zeros(k),
             v_mon: VehicleMonitors {
                 car: vec![[0.0; 2]; cars],
-                wheel: vec![[0.0; 7]; k],
+                wheel: vec![[0.0; vehicle_fmu::fmu::interface::WHEEL_MONITORS]; k],
             },
             snap_b: Vec::new(),
             snap_v: Vec::new(),

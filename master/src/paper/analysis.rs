@@ -5,6 +5,8 @@ use std::collections::BTreeMap;
 
 use serde::Serialize;
 
+use vehicle_fmu::contact::flange_root::ContactJump;
+
 use super::matrix::ScenarioId;
 use super::series::{max_abs, Series};
 use crate::checks::{en14363, en1990, signal, Check};
@@ -23,12 +25,16 @@ pub struct Focus {
     pub car: usize,
     /// Wheelset whose left wheel's lateral force is plotted (paper figure 12).
     pub wheelset: usize,
+    /// Where the left wheel of the train's wheel/rail pair leaves its tread for the flange root
+    /// (`vehicle_fmu::contact::flange_root`); the right wheel's is its mirror image (Δy < 0).
+    pub flange_root: Option<ContactJump>,
 }
 
 /// Peaks and checks of one run.
 #[derive(Clone, Debug, Default, Serialize)]
 pub struct RunNumbers {
-    /// Peak |value| by quantity, SI units (`point.uy` m, `car4.ay` m/s², `wheel.Y` N, …).
+    /// Peak |value| by quantity, SI units (`point.uy` m, `car4.ay` m/s², `wheel.Y` N, …); the
+    /// few signed values say so in their name (`wheelset13.dy_at_Y_left_peak`, m).
     pub peaks: BTreeMap<String, f64>,
     pub checks: Vec<Check>,
     /// Checks that could not be evaluated, with the reason.
@@ -109,6 +115,63 @@ pub fn analyse(
     r
 }
 
+/// On which part of the profile the wheels run when their lateral forces peak: for the focus
+/// wheelset, its shift Δy at the sample of the largest |Y_left| (signed, m), the largest |Y_left|
+/// over the samples with the left contact on the tread (Δy below the flange-root jump), and the
+/// time the left wheel spends past the jump (s); over all wheels, the largest |Y| with the wheel on
+/// its tread (left: Δy < Δy_root; right, by the pair's mirror symmetry: Δy > −Δy_root).
+fn flange_root_numbers(r: &mut RunNumbers, s: &Series, focus: &Focus, dt: Option<f64>) {
+    let Some(root) = focus.flange_root.map(|j| j.dy_m()) else {
+        return;
+    };
+    let tread_peak = |y: &[f64], d: &[f64], on_tread: &dyn Fn(f64) -> bool| {
+        y.iter()
+            .zip(d)
+            .filter(|(_, &d)| on_tread(d))
+            .fold(0.0f64, |m, (v, _)| m.max(v.abs()))
+    };
+    let k = focus.wheelset;
+    let (y, d) = (
+        s.ending(&format!("monitor.wheelset[{k}].Y_left")),
+        s.ending(&format!("monitor.wheelset[{k}].dy")),
+    );
+    if let (Some(y), Some(d)) = (y, d) {
+        let at_peak = y
+            .iter()
+            .enumerate()
+            .fold(
+                (0, 0.0f64),
+                |b, (i, v)| if v.abs() > b.1 { (i, v.abs()) } else { b },
+            )
+            .0;
+        if let Some(&dp) = d.get(at_peak) {
+            r.peaks.insert(format!("wheelset{k}.dy_at_Y_left_peak"), dp);
+        }
+        r.peaks.insert(
+            format!("wheelset{k}.Y_left_tread"),
+            tread_peak(y, d, &|d| d < root),
+        );
+        if let Some(dt) = dt {
+            let n = d.iter().filter(|&&d| d >= root).count();
+            r.peaks
+                .insert(format!("wheelset{k}.flange_root_s"), n as f64 * dt);
+        }
+    }
+    let mut all: Option<f64> = None;
+    for (name, d) in s.matching(&|n| n.contains(".monitor.wheelset[") && n.ends_with("].dy")) {
+        let stem = &name[..name.len() - "dy".len()];
+        let left = s.ending(&format!("{stem}Y_left"));
+        let right = s.ending(&format!("{stem}Y_right"));
+        if let (Some(l), Some(rt)) = (left, right) {
+            let m = tread_peak(l, d, &|d| d < root).max(tread_peak(rt, d, &|d| d > -root));
+            all = Some(all.map_or(m, |a: f64| a.max(m)));
+        }
+    }
+    if let Some(m) = all {
+        r.peaks.insert("wheels.Y_max_tread".into(), m);
+    }
+}
+
 /// Largest |value| over columns, with the column's name.
 fn largest<'a>(cols: impl Iterator<Item = (&'a str, f64)>) -> Option<(f64, String)> {
     cols.map(|(n, m)| (m, n.to_string()))
@@ -142,6 +205,10 @@ fn vehicle_numbers(r: &mut RunNumbers, s: &Series, focus: &Focus, axle_loads_n: 
     if let Some(c) = s.ending(&format!("monitor.wheelset[{k}].Y_left")) {
         put(r, format!("wheelset{k}.Y_left"), c, lowp(c));
     }
+    if let Some(d) = s.ending(&format!("monitor.wheelset[{k}].dy")) {
+        r.peaks.insert(format!("wheelset{k}.dy"), max_abs(d));
+    }
+    flange_root_numbers(r, s, focus, dt);
     let cars =
         |q: &str| s.matching(&|n| n.contains(".monitor.car") && n.ends_with(&format!(".{q}")));
     for q in ["ay", "az"] {
@@ -266,5 +333,89 @@ fn vehicle_numbers(r: &mut RunNumbers, s: &Series, focus: &Focus, axle_loads_n: 
             r.checks.push(c);
         }
         None => r.missing.push("derailment: no Y/Q columns".into()),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn jump_at(dy: f64) -> ContactJump {
+        ContactJump {
+            dy_before_m: dy - 1e-5,
+            dy_after_m: dy + 1e-5,
+            gamma_before_rad: 0.125,
+            gamma_after_rad: 0.30,
+            jump_m: 0.011,
+        }
+    }
+
+    /// Two wheelsets over 100 samples 1 ms apart. Wheelset 1 runs at Δy = 2 mm with Y_left
+    /// = −8 kN and for samples 40–49 at 5.8 mm with −25 kN; wheelset 2 at Δy = −2 mm with
+    /// Y_right = 9 kN and for samples 60–64 at −5.9 mm with 20 kN.
+    fn series() -> Series {
+        let n = 100;
+        let t: Vec<f64> = (0..n).map(|i| i as f64 * 1e-3).collect();
+        let on = |i: usize, a: usize, b: usize| (a..b).contains(&i);
+        let col = |f: &dyn Fn(usize) -> f64| (0..n).map(f).collect::<Vec<f64>>();
+        let w = |k: usize, q: &str| format!("vehicle.monitor.wheelset[{k}].{q}");
+        Series::from_columns(
+            t,
+            vec![
+                (
+                    w(1, "dy"),
+                    col(&|i| if on(i, 40, 50) { 5.8e-3 } else { 2e-3 }),
+                ),
+                (
+                    w(1, "Y_left"),
+                    col(&|i| if on(i, 40, 50) { -25e3 } else { -8e3 }),
+                ),
+                (w(1, "Y_right"), col(&|_| 3e3)),
+                (
+                    w(2, "dy"),
+                    col(&|i| if on(i, 60, 65) { -5.9e-3 } else { -2e-3 }),
+                ),
+                (w(2, "Y_left"), col(&|_| -1e3)),
+                (
+                    w(2, "Y_right"),
+                    col(&|i| if on(i, 60, 65) { 20e3 } else { 9e3 }),
+                ),
+            ],
+        )
+    }
+
+    fn focus(root: Option<f64>) -> Focus {
+        Focus {
+            point: "p".into(),
+            span_m: 1.0,
+            rail_height_m: 0.0,
+            car: 1,
+            wheelset: 1,
+            flange_root: root.map(jump_at),
+        }
+    }
+
+    #[test]
+    fn wheel_forces_are_split_by_the_flange_root_jump() {
+        let mut r = RunNumbers::default();
+        flange_root_numbers(&mut r, &series(), &focus(Some(4.875e-3)), Some(1e-3));
+        let p = |k: &str| r.peaks[k];
+        // The Y_left peak is taken at Δy = 5.8 mm, past the jump; on the tread it is 8 kN.
+        assert_eq!(p("wheelset1.dy_at_Y_left_peak"), 5.8e-3);
+        assert_eq!(p("wheelset1.Y_left_tread"), 8e3);
+        assert!((p("wheelset1.flange_root_s") - 10e-3).abs() < 1e-15);
+        // Over all wheels on their treads: wheelset 2's right wheel on its tread (9 kN) is the
+        // largest; its 20 kN came at −5.9 mm, on the right wheel's flange root (mirror image).
+        assert_eq!(p("wheels.Y_max_tread"), 9e3);
+        // With the jump beyond every Δy the split is empty: the tread peaks are the peaks.
+        let mut far = RunNumbers::default();
+        flange_root_numbers(&mut far, &series(), &focus(Some(7e-3)), Some(1e-3));
+        assert_eq!(far.peaks["wheelset1.Y_left_tread"], 25e3);
+        assert_eq!(far.peaks["wheels.Y_max_tread"], 25e3);
+        assert_eq!(far.peaks["wheelset1.flange_root_s"], 0.0);
+        // Without a known jump nothing is claimed.
+        let mut none = RunNumbers::default();
+        flange_root_numbers(&mut none, &series(), &focus(None), Some(1e-3));
+        assert!(none.peaks.is_empty());
     }
 }

@@ -8,6 +8,10 @@ use std::path::Path;
 use serde::Serialize;
 use serde_json::Value;
 
+use vehicle_fmu::contact::flange_root::{first_jump_left, ContactJump};
+use vehicle_fmu::stability::conicity::geometry_table;
+use vehicle_fmu::train::TrainConfig;
+
 use super::matrix::{ScenarioId, Setup};
 use super::series::{interp, Series};
 use super::spectrum::{peaks, Peak};
@@ -77,6 +81,36 @@ pub fn carbody_sway(train_json: &str, car_type: &str, origin: &str) -> Result<Sw
         upper_hz: hz((a1 + disc) / (2.0 * a2)),
         car_type: car_type.into(),
     })
+}
+
+/// The train description the vehicle runs of the paper matrix use, and the car type whose sway is
+/// reported: the paper's 8 identical cars, or the shipped ICE 3's end car on the reduced model.
+pub fn paper_train(reduced: bool) -> (String, &'static str) {
+    if reduced {
+        (vehicle_fmu::train::ICE3_JSON.to_string(), "end_front")
+    } else {
+        (
+            include_str!("../../../vehicle-fmu/resources/paper-ice3.json").to_string(),
+            "paper_car",
+        )
+    }
+}
+
+/// The flange-root jump of the left wheel of a train description's wheel/rail pair, as its vehicle
+/// lays the rail (`contact.rail_inclination_rad`), at the first car type's nominal radius
+/// ([`vehicle_fmu::contact::flange_root`]; rigid contact points on 20 µm nodes).
+pub fn flange_root(train_json: &str, origin: &str) -> Result<ContactJump, String> {
+    let config =
+        TrainConfig::from_json_str(train_json, origin).map_err(|e| format!("{origin}: {e}"))?;
+    let r0 = config
+        .car_types
+        .first()
+        .map(|c| c.wheelset.nominal_radius_m)
+        .ok_or_else(|| format!("{origin}: no car type"))?;
+    let slope = config.contact.rail_inclination_rad;
+    let table = geometry_table(&config, r0, slope).map_err(|e| format!("{origin}: {e}"))?;
+    first_jump_left(&table)
+        .ok_or_else(|| format!("{origin}: the left wheel's contact point never jumps beyond 1 mm"))
 }
 
 /// What the 3a carbody acceleration is made of, and the bridge share read as a difference.

@@ -223,11 +223,22 @@ pub fn run(o: &PaperOptions) -> Result<Outcome, Box<dyn std::error::Error + Send
         rail_height_m: 0.0,
         car: o.focus_car.unwrap_or(if o.reduced { 1 } else { 4 }),
         wheelset: o.focus_wheelset.unwrap_or(if o.reduced { 1 } else { 13 }),
+        flange_root: None,
     };
     let statics = statics::evaluate(&setup, &focus.point)?;
     let focus = Focus {
         span_m: statics.span_m,
         rail_height_m: statics.rail_head_height_m,
+        flange_root: {
+            let origin = "train of the paper runs";
+            match causes::flange_root(&causes::paper_train(o.reduced).0, origin) {
+                Ok(j) => Some(j),
+                Err(e) => {
+                    eprintln!("paper: no flange-root analysis of the wheel forces: {e}");
+                    None
+                }
+            }
+        },
         ..focus
     };
     let axle_loads = setup.axle_loads()?;

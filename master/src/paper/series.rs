@@ -52,6 +52,12 @@ impl Series {
         })
     }
 
+    /// A series from columns in memory: time, then (name, values) of equal length.
+    pub fn from_columns(t: Vec<f64>, columns: Vec<(String, Vec<f64>)>) -> Series {
+        let (names, cols) = columns.into_iter().unzip();
+        Series { t, names, cols }
+    }
+
     /// The column whose name ends with `suffix` (first match).
     pub fn ending(&self, suffix: &str) -> Option<&[f64]> {
         self.names

@@ -4,7 +4,7 @@
 //!
 //! Monitors are sorted by name: `monitor.<point>.<q>` → `bridge.max_abs.<point>.<q>`;
 //! `monitor.car<N>.<q>` → `vehicle.max_abs.car<N>.<q>`; `monitor.wheelset[k].<q>` → over all
-//! wheels `vehicle.max_abs.Y` (from Y_left, Y_right), `Q`, `Y_over_Q`, `sum_Y`. Every monitored
+//! wheels `vehicle.max_abs.Y` (from Y_left, Y_right), `Q`, `Y_over_Q`, `sum_Y`, `dy`. Every monitored
 //! column also appears under `monitors_max_abs`.
 
 use std::collections::BTreeMap;

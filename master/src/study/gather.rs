@@ -169,6 +169,8 @@ fn numbers(study: &Study, dir: &Path, speed_kmh: f64) -> RunNumbers {
         rail_height_m: 0.0,
         car: f.car.unwrap_or(1),
         wheelset: f.wheelset.unwrap_or(1),
+        // Nor the wheel/rail pair of the train that ran.
+        flange_root: None,
     };
     let mut n = analyse(id, speed_kmh, &s, &focus, &axle_loads);
     n.missing.extend(missing);

@@ -15,6 +15,7 @@ pub mod creepage;
 pub mod elliptic;
 pub mod error;
 pub mod fastsim;
+pub mod flange_root;
 pub mod geometry;
 pub mod hertz;
 pub mod kalker;

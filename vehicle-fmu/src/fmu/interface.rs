@@ -23,8 +23,9 @@ pub const CAR_QUANTITIES: [(&str, &str, &str); 2] = [
     ("az", "m/s2", "vertical carbody acceleration"),
 ];
 
-/// Wheel monitor quantities per wheelset (`docs/interface.md` "Monitoring outputs": Y, Q, Y/Q, ΣY).
-pub const WHEEL_QUANTITIES: [(&str, &str, &str); 7] = [
+/// Wheel monitor quantities per wheelset (`docs/interface.md` "Monitoring outputs": Y, Q, Y/Q, ΣY,
+/// Δy).
+pub const WHEEL_QUANTITIES: [(&str, &str, &str); WHEEL_MONITORS] = [
     ("Y_left", "N", "lateral wheel-rail force, left wheel"),
     ("Y_right", "N", "lateral wheel-rail force, right wheel"),
     ("Q_left", "N", "vertical wheel load, left wheel"),
@@ -40,7 +41,15 @@ pub const WHEEL_QUANTITIES: [(&str, &str, &str); 7] = [
         "N",
         "track-shifting force sum of Y over the wheelset",
     ),
+    (
+        "dy",
+        "m",
+        "lateral shift of the wheelset relative to the rails (paper eq. 3a), +y toward the left rail",
+    ),
 ];
+
+/// Number of wheel monitor quantities per wheelset.
+pub const WHEEL_MONITORS: usize = 8;
 
 /// The part of the interface that is fixed when the FMU is packed (`resources/interface.json`).
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -95,7 +104,7 @@ pub struct Vrs {
     /// Per car: [ay, az].
     pub car_monitors: Vec<[u32; 2]>,
     /// Per wheelset: WHEEL_QUANTITIES in order.
-    pub wheel_monitors: Vec<[u32; 7]>,
+    pub wheel_monitors: Vec<[u32; WHEEL_MONITORS]>,
 }
 
 /// The variable table of the vehicle FMU (`docs/interface.md`): parameters `config`, `speed`, `x0`;
@@ -188,14 +197,18 @@ mod tests {
     fn table_has_the_design_names_and_counts() {
         let (info, vrs) = table(&Interface::with_wheelsets(8));
         info.check().unwrap();
-        // 8 parameters + 7 inputs, 4 outputs and 7 wheel monitors per wheelset + 2 per car.
-        assert_eq!(info.variables.len(), 8 + 8 * (7 + 4 + 7) + 2 * 2);
+        // 8 parameters + 7 inputs, 4 outputs and 8 wheel monitors per wheelset + 2 per car.
+        assert_eq!(info.variables.len(), 8 + 8 * (7 + 4 + 8) + 2 * 2);
         assert_eq!(info.vr("wheelset[8].Fz"), Some(vrs.io.wheelset[2][7]));
         assert_eq!(info.vr("track[1].vy"), Some(vrs.io.track[4][0]));
         assert_eq!(info.vr("monitor.car2.ay"), Some(vrs.car_monitors[1][0]));
         assert_eq!(
             info.vr("monitor.wheelset[3].sum_Y"),
             Some(vrs.wheel_monitors[2][6])
+        );
+        assert_eq!(
+            info.vr("monitor.wheelset[8].dy"),
+            Some(vrs.wheel_monitors[7][7])
         );
     }
 

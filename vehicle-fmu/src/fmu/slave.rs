@@ -4,7 +4,7 @@
 use fmi2_slave::resources::resolve;
 use fmi2_slave::{Drive, Driver, ModelError, ModelInfo, Packed, Values};
 
-use super::interface::{self, Interface, Vrs};
+use super::interface::{self, Interface, Vrs, WHEEL_MONITORS};
 use crate::sim::{
     self, SimError, TrackKinematics, VehicleMonitors, VehicleParams, VehicleSim, WheelsetLoads,
 };
@@ -64,7 +64,7 @@ impl Drive for VehicleDrive {
             loads: WheelsetLoads::zeros(k),
             monitors: VehicleMonitors {
                 car: vec![[0.0; 2]; iface.cars()],
-                wheel: vec![[0.0; 7]; k],
+                wheel: vec![[0.0; WHEEL_MONITORS]; k],
             },
         }
     }

@@ -13,7 +13,7 @@ pub mod rigid;
 use std::path::PathBuf;
 
 use crate::contact::TangentialMethod;
-use crate::fmu::interface::{self, Interface};
+use crate::fmu::interface::{self, Interface, WHEEL_MONITORS};
 use crate::train::TrainConfig;
 use crate::vehicle::VehicleError;
 
@@ -56,7 +56,7 @@ impl From<fmi2_slave::ModelError> for SimError {
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct VehicleMonitors {
     pub car: Vec<[f64; 2]>,
-    pub wheel: Vec<[f64; 7]>,
+    pub wheel: Vec<[f64; WHEEL_MONITORS]>,
 }
 
 /// Parameters of the vehicle FMU as set by the importer.

@@ -72,6 +72,7 @@ pub fn write_outputs(
             m.y_over_q[0],
             m.y_over_q[1],
             m.sum_y,
+            m.dy,
         ];
     }
     for (c, out) in monitors.car.iter_mut().enumerate() {

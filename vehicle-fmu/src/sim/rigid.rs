@@ -78,7 +78,7 @@ impl RigidAxleLoads {
             loads.fz[k] = -self.axle_load[k];
             loads.mx[k] = 0.0;
             let q = 0.5 * self.axle_load[k];
-            monitors.wheel[k] = [0.0, 0.0, q, q, 0.0, 0.0, 0.0];
+            monitors.wheel[k] = [0.0, 0.0, q, q, 0.0, 0.0, 0.0, 0.0];
         }
         monitors.car.iter_mut().for_each(|c| *c = [0.0; 2]);
     }
@@ -166,7 +166,7 @@ mod tests {
         let mut loads = WheelsetLoads::zeros(32);
         let mut mon = VehicleMonitors {
             car: vec![[0.0; 2]; 8],
-            wheel: vec![[0.0; 7]; 32],
+            wheel: vec![[0.0; crate::fmu::interface::WHEEL_MONITORS]; 32],
         };
         let track = TrackKinematics::zeros(32);
         m.initialize(1.0, &track, &mut loads, &mut mon).unwrap();

@@ -20,6 +20,9 @@ use bridge_fmu::irregularity::{Component, ErriLevel, Psd, WavelengthBand};
 /// Ratio band within which a row agrees with the paper (module docs).
 pub const AGREEMENT: (f64, f64) = (0.8, 1.25);
 
+/// The paper's lateral force of one wheel at 350 km/h, "≈ 15" kN (section 3.2, figure 12).
+const PAPER_WHEEL_Y_KN: f64 = 15.0;
+
 /// One row of the table against the paper.
 #[derive(Clone, Debug, Serialize)]
 pub struct Comparison {
@@ -501,6 +504,7 @@ pub fn comparisons(e: &Evidence<'_>) -> Vec<Comparison> {
                 pct(d, b)
             ));
         }
+        c.extend(flange_root_sentences(e, at));
         let any = peak(records, ScenarioId::CoupledIrregular, at, "wheels.Y_max");
         if let Some(a) = any {
             c.push(format!("Largest over all wheels {:.2} kN.", a / 1e3));
@@ -513,7 +517,7 @@ pub fn comparisons(e: &Evidence<'_>) -> Vec<Comparison> {
             },
             unit: "kN",
             paper: "≈ 15",
-            paper_value: 15.0,
+            paper_value: PAPER_WHEEL_Y_KN,
             ours: base.map(|v| {
                 (
                     v / 1e3,
@@ -532,7 +536,7 @@ pub fn comparisons(e: &Evidence<'_>) -> Vec<Comparison> {
         quantity: "lateral force of any wheel (largest)".into(),
         unit: "kN",
         paper: "≈ 15",
-        paper_value: 15.0,
+        paper_value: PAPER_WHEEL_Y_KN,
         ours: best(
             &[ScenarioId::CoupledIrregular],
             "wheels.Y_max",
@@ -546,11 +550,72 @@ pub fn comparisons(e: &Evidence<'_>) -> Vec<Comparison> {
             "wheels.Y_max_filtered",
         )
         .map(|v| v / 1e3),
-        causes: vec![
-            "The paper plots one wheel; the largest over 64 wheels is the upper envelope.".into(),
-        ],
+        causes: {
+            let mut c = vec![
+                "The paper plots one wheel; the largest over 64 wheels is the upper envelope."
+                    .into(),
+            ];
+            let tread = peak(
+                records,
+                ScenarioId::CoupledIrregular,
+                kmh,
+                "wheels.Y_max_tread",
+            );
+            if let (Some(t), Some(j)) = (tread, &focus.flange_root) {
+                c.push(format!(
+                    "With every wheel on its tread (|Δy| below the flange-root jump at {:.2} mm) \
+                     the largest is {:.2} kN (ratio {:.2}).",
+                    j.dy_m() * 1e3,
+                    t / 1e3,
+                    t / (PAPER_WHEEL_Y_KN * 1e3)
+                ));
+            }
+            c
+        },
     });
     rows.into_iter().map(|r| finish(r, e.reduced)).collect()
+}
+
+/// Where the focus wheelset ran when its left wheel's lateral force peaked in 3b at `at` km/h:
+/// its shift against the flange-root jump of the wheel/rail pair, what the jump does to the normal
+/// force's lateral share Q·tan γ at the static wheel load, and the peak with the contact on the
+/// tread. Empty when the run has no Δy monitor or the pair has no jump.
+fn flange_root_sentences(e: &Evidence<'_>, at: f64) -> Vec<String> {
+    let wk = e.focus.wheelset;
+    let get = |q: &str| peak(e.records, ScenarioId::CoupledIrregular, at, q);
+    let (Some(j), Some(dy), Some(tread)) = (
+        e.focus.flange_root.as_ref(),
+        get(&format!("wheelset{wk}.dy_at_Y_left_peak")),
+        get(&format!("wheelset{wk}.Y_left_tread")),
+    ) else {
+        return Vec::new();
+    };
+    let root = j.dy_m();
+    let q0 = 0.5 * e.axle_load_n;
+    let mut c = vec![format!(
+        "At that peak wheelset {wk} is shifted Δy = {:.2} mm toward the left rail, {} the jump of \
+         the left wheel's contact point from the tread to the flange root at {:.2} mm (contact \
+         angle {:.3} → {:.3} rad: the normal force's lateral share Q·tan γ at the static wheel \
+         load {:.1} kN goes from {:.1} to {:.1} kN).",
+        dy * 1e3,
+        if dy >= root { "past" } else { "short of" },
+        root * 1e3,
+        j.gamma_before_rad,
+        j.gamma_after_rad,
+        q0 / 1e3,
+        q0 * j.gamma_before_rad.tan() / 1e3,
+        q0 * j.gamma_after_rad.tan() / 1e3,
+    )];
+    let on_root = get(&format!("wheelset{wk}.flange_root_s"))
+        .map(|t| format!("; the wheel runs on its flange root for {t:.3} s of the run"))
+        .unwrap_or_default();
+    c.push(format!(
+        "With the left contact on the tread (Δy < {:.2} mm) its peak is {:.2} kN (ratio {:.2}){on_root}.",
+        root * 1e3,
+        tread / 1e3,
+        tread / (PAPER_WHEEL_Y_KN * 1e3)
+    ));
+    c
 }
 
 #[cfg(test)]
@@ -558,6 +623,7 @@ mod tests {
     use super::super::super::analysis::RunNumbers;
     use super::super::super::statics::ModeRow;
     use super::*;
+    use vehicle_fmu::contact::flange_root::ContactJump;
 
     fn record(key: &str, peaks: &[(&str, f64)]) -> RunRecord {
         let mut numbers = RunNumbers::default();
@@ -627,6 +693,7 @@ mod tests {
             rail_height_m: 2.55,
             car: 4,
             wheelset: 13,
+            flange_root: None,
         };
         let st = statics();
         let causes = Causes::default();
@@ -692,6 +759,63 @@ mod tests {
             deck(&a)
         );
         assert!(b[0].agrees && !a[0].agrees);
+    }
+
+    #[test]
+    fn the_wheel_force_sentence_says_on_which_side_of_the_flange_root_the_peak_was() {
+        let at = |dy: f64, tread: f64| {
+            let records = vec![record(
+                "3b-350",
+                &[
+                    ("wheelset13.Y_left", 25.6e3),
+                    ("wheelset13.dy_at_Y_left_peak", dy),
+                    ("wheelset13.Y_left_tread", tread),
+                    ("wheelset13.flange_root_s", 0.223),
+                ],
+            )];
+            let focus = Focus {
+                point: "span11_mid".into(),
+                span_m: 63.5,
+                rail_height_m: 2.55,
+                car: 4,
+                wheelset: 13,
+                flange_root: Some(ContactJump {
+                    dy_before_m: 4.86e-3,
+                    dy_after_m: 4.88e-3,
+                    gamma_before_rad: 0.125,
+                    gamma_after_rad: 0.30,
+                    jump_m: 0.011,
+                }),
+            };
+            let st = statics();
+            let causes = Causes::default();
+            let e = Evidence {
+                records: &records,
+                focus: &focus,
+                kmh: 350.0,
+                speeds: &[350.0],
+                reduced: false,
+                statics: &st,
+                causes: &causes,
+                sway: None,
+                axle_load_n: 152_055.0,
+            };
+            flange_root_sentences(&e, 350.0).join(" ")
+        };
+        let past = at(5.85e-3, 7.3e3);
+        // Q0 = 76.03 kN: Q0 tan 0.125 = 9.55 kN, Q0 tan 0.30 = 23.52 kN; 7.3/15 = 0.49.
+        for s in [
+            "Δy = 5.85 mm",
+            "past the jump",
+            "at 4.87 mm",
+            "from 9.6 to 23.5 kN",
+            "7.30 kN (ratio 0.49)",
+            "0.223 s",
+        ] {
+            assert!(past.contains(s), "{s:?} not in {past}");
+        }
+        let short = at(3.0e-3, 25.6e3);
+        assert!(short.contains("short of the jump") && short.contains("25.60 kN (ratio 1.71)"));
     }
 
     #[test]

@@ -46,14 +46,7 @@ pub fn write(
         Causes::default()
     };
     // The sway of the car the paper monitors, of the train the vehicle runs used.
-    let (train_text, train_type) = if o.reduced {
-        (vehicle_fmu::train::ICE3_JSON.to_string(), "end_front")
-    } else {
-        (
-            include_str!("../../../../vehicle-fmu/resources/paper-ice3.json").to_string(),
-            "paper_car",
-        )
-    };
+    let (train_text, train_type) = causes::paper_train(o.reduced);
     let sway = causes::carbody_sway(&train_text, train_type, "train of the paper runs").ok();
     let mut comps = if fig_speed.is_finite() {
         comparisons(&Evidence {
