@@ -127,7 +127,7 @@ fn main() {
     let mut loads = WheelsetLoads::zeros(kk);
     let mut mon = VehicleMonitors {
         car: vec![[0.0; 2]; iface.cars()],
-        wheel: vec![[0.0; 7]; kk],
+        wheel: vec![[0.0; vehicle_fmu::fmu::interface::WHEEL_MONITORS]; kk],
     };
     let mut value = TrackKinematics::zeros(kk);
     let mut slope = TrackKinematics::zeros(kk);
