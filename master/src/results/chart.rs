@@ -262,7 +262,10 @@ fn axis_range(lines: &[&Line], value_axis: bool, log: bool) -> (f64, f64) {
         // starting inside a decade would lose the labels of that decade.
         let (a, b) = (lo.log10().floor(), hi.log10().ceil());
         let b = if b <= a { a + 1.0 } else { b };
-        return (10f64.powf(a), 10f64.powf(b));
+        // plotters labels from 10^ceil(ln(start)/ln 10), and ln(1e-3)/ln 10 = −2.9999999999999996
+        // rounds up past a start that is exactly a power of ten: the first decade would lose its
+        // labels (a study over 1–4 ms would show only "0.01"). Start a hair below it.
+        return (10f64.powf(a) * (1.0 - 1e-9), 10f64.powf(b));
     }
     if value_axis && lo < 0.0 && hi > 0.0 {
         let m = lo.abs().max(hi);
@@ -679,6 +682,32 @@ mod tests {
             "{texts:?}"
         );
         let _ = std::fs::remove_file(&p);
+    }
+
+    #[test]
+    fn a_log_axis_within_one_decade_is_labelled_inside_it() {
+        // Steps 1–4 ms: the axis is the decade 1–10 ms, and its labels must start at 1 ms, with
+        // the 2 ms in between, not only at the upper power of ten.
+        let h = vec![1e-3, 2e-3, 4e-3];
+        let e: Vec<f64> = h.iter().map(|h: &f64| 30.0 * h).collect();
+        let chart = Chart::new(
+            "error",
+            vec![Panel {
+                x_label: "macro step H, s".into(),
+                y_label: "relative error, -".into(),
+                lines: vec![Line::new("monolithic", h, e)],
+                log_x: true,
+                log_y: true,
+                ..Panel::default()
+            }],
+        );
+        let p = std::env::temp_dir().join(format!("viaduct-decade-{}.svg", std::process::id()));
+        chart.write_svg(&p).unwrap();
+        let texts = svg_texts(&std::fs::read_to_string(&p).unwrap());
+        let _ = std::fs::remove_file(&p);
+        for label in ["0.001", "0.002", "0.01"] {
+            assert!(texts.iter().any(|t| t == label), "{label}: {texts:?}");
+        }
     }
 
     #[test]
