@@ -4,10 +4,10 @@
 //! With the rigid single contact point of paper A10 a wheel/rail pair whose profiles are not
 //! conformal everywhere has contact-point jumps: Δy where the point leaves one part of the profile
 //! for another that touches first. On new S1002 on UIC60 1:40 (1435/1360 mm) the left wheel's point
-//! jumps ≈ 11 mm across the wheel between Δy = 4.75 and 5.0 mm, from the tread (γ ≈ 0.12 rad) to
-//! the flange root (γ ≈ 0.30 rad), and reaches the flange flank (γ ≈ 1.2 rad) only at ≈ 6.5 mm
+//! jumps 10.5 mm across the wheel between Δy = 4.84 and 4.86 mm, from the tread (γ = 0.128 rad) to
+//! the flange root (γ = 0.293 rad), and reaches the flange flank (γ ≈ 1.2 rad) only at ≈ 6.3 mm
 //! (`viaduct geometry`). At the flange root the normal force's lateral share alone, Q·tan γ, grows
-//! by the ratio of the tangents (≈ 2.4×), so a wheel's lateral force Y depends on which side of
+//! by the ratio of the tangents (≈ 2.3×), so a wheel's lateral force Y depends on which side of
 //! that jump its wheelset is. The jumps within ±1 mm of the centred position are the tread's own
 //! (the two treads' points trade places) and are skipped.
 
