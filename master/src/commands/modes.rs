@@ -4,6 +4,7 @@
 
 use super::CmdResult;
 use bridge_fmu::bridge::Bridge;
+use std::fmt::Write;
 use std::path::PathBuf;
 
 #[derive(clap::Args, Debug)]
@@ -47,15 +48,23 @@ pub fn run(args: ModesArgs) -> CmdResult {
             "dofs": bridge.model.n_dof(),
             "modes": list,
         });
-        println!("{}", serde_json::to_string_pretty(&out)?);
+        super::emit(&(serde_json::to_string_pretty(&out)? + "\n"))?;
     } else {
-        println!("{} ({} DOFs)", bridge.config.name, bridge.model.n_dof());
-        println!(
+        let mut text = String::new();
+        writeln!(
+            text,
+            "{} ({} DOFs)",
+            bridge.config.name,
+            bridge.model.n_dof()
+        )?;
+        writeln!(
+            text,
             "{:>5} {:>12} {:>10}  {:<12} {:>6} {:>6} {:>6} {:>6}",
             "mode", "f [Hz]", "T [s]", "kind", "x", "y", "z", "rx"
-        );
+        )?;
         for (i, m) in modes.iter().enumerate() {
-            println!(
+            writeln!(
+                text,
                 "{:>5} {:>12.4} {:>10.3}  {:<12} {:>6.3} {:>6.3} {:>6.3} {:>6.3}",
                 i + 1,
                 m.frequency_hz(),
@@ -65,8 +74,9 @@ pub fn run(args: ModesArgs) -> CmdResult {
                 m.share.y,
                 m.share.z,
                 m.share.rx
-            );
+            )?;
         }
+        super::emit(&text)?;
     }
     Ok(())
 }

@@ -7,6 +7,7 @@
 mod figures;
 
 use super::CmdResult;
+use std::fmt::Write;
 use std::path::PathBuf;
 use vehicle_fmu::contact::TangentialMethod;
 use vehicle_fmu::stability::conicity::{conicity_table, ConicityTable};
@@ -415,32 +416,37 @@ pub fn run(args: StabilityArgs) -> CmdResult {
     }
 
     if args.json {
-        println!("{}", serde_json::to_string_pretty(&out)?);
-        return Ok(());
+        return super::emit(&(serde_json::to_string_pretty(&out)? + "\n"));
     }
-    println!(
+    let mut text = String::new();
+    writeln!(
+        text,
         "{}: hunting stability on straight rigid track, yaw-angle creepage {}",
         config.name,
         if yaw { "on" } else { "off" }
-    );
-    println!(
+    )?;
+    writeln!(
+        text,
         "linear: Kalker linear creep, lateral contact column harmonically linearised at {:.1} mm; \
          car types analysed alone (cars independent), the train's spectrum is their union",
         args.amplitude * 1e3
-    );
-    println!(
+    )?;
+    writeln!(
+        text,
         "\nequivalent conicity (EN 15302, rigid contact points), e0 = {:.4} m, r0 = {r0} m; \
          'q-el': harmonic with the quasi-elastic contact points the vehicle runs on \
          (virtual penetration {:.4} mm)",
         conicity[0].e0_m,
         conicity[0].virtual_penetration_m * 1e3
-    );
-    println!(
+    )?;
+    writeln!(
+        text,
         "{:>8} {:>11} {:>11} {:>11} {:>11} {:>11} {:>11}",
         "y [mm]", "1:40 Kling", "1:40 harm", "1:40 q-el", "1:20 Kling", "1:20 harm", "1:20 q-el"
-    );
+    )?;
     for (a, b) in conicity[0].rows.iter().zip(&conicity[1].rows) {
-        println!(
+        writeln!(
+            text,
             "{:>8.1} {:>11.4} {:>11.4} {:>11.4} {:>11.4} {:>11.4} {:>11.4}",
             a.amplitude_m * 1e3,
             a.klingel,
@@ -449,12 +455,13 @@ pub fn run(args: StabilityArgs) -> CmdResult {
             b.klingel,
             b.harmonic,
             b.harmonic_quasi_elastic
-        );
+        )?;
     }
-    println!(
+    writeln!(
+        text,
         "\n{:>8} {:>9} {:>7}  {:<20} {:<12} {:>10} {:>8}",
         "v [km/h]", "zeta_min", "f [Hz]", "car type", "decay run", "final [mm]", "f_nl [Hz]"
-    );
+    )?;
     for (v, z, f, ct, r) in &rows {
         let (d, a, fr) = match r {
             Some(r) => (
@@ -469,7 +476,8 @@ pub fn run(args: StabilityArgs) -> CmdResult {
             ),
             None => (String::new(), String::new(), String::new()),
         };
-        println!(
+        writeln!(
+            text,
             "{:>8.1} {:>9.4} {:>7.2}  {:<20} {:<12} {:>10} {:>8}",
             kmh(*v),
             z,
@@ -478,10 +486,11 @@ pub fn run(args: StabilityArgs) -> CmdResult {
             d,
             a,
             fr
-        );
+        )?;
     }
     for c in &cars {
-        println!(
+        writeln!(
+            text,
             "linear critical speed, {}: {}",
             c.car_type,
             c.critical_speed.map_or_else(
@@ -492,34 +501,38 @@ pub fn run(args: StabilityArgs) -> CmdResult {
                 },
                 |v| format!("{:.1} km/h", kmh(v))
             )
-        );
+        )?;
     }
-    println!(
+    writeln!(
+        text,
         "linear critical speed of the train: {}",
         crossing_text(crossing)
-    );
+    )?;
     if let Some(n) = &nonlinear {
-        println!(
+        writeln!(
+            text,
             "non-linear critical speed ({}, {:.1} mm offset, {} s): {}",
             n.car_type,
             args.offset * 1e3,
             args.duration,
             crossing_text(n.crossing)
-        );
+        )?;
         for r in n.runs.iter().filter(|r| r.failure.is_some()) {
-            println!(
+            writeln!(
+                text,
                 "  run at {:.1} km/h stopped: {}",
                 kmh(r.speed),
                 r.failure.as_deref().unwrap_or("")
-            );
+            )?;
         }
     }
-    println!(
+    writeln!(
+        text,
         "wrote {} and figures ({:.1} s)",
         json_path.display(),
         t_start.elapsed().as_secs_f64()
-    );
-    Ok(())
+    )?;
+    super::emit(&text)
 }
 
 #[cfg(test)]

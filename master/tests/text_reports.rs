@@ -1,5 +1,5 @@
-//! `viaduct geometry`: the quasi-elastic table the vehicle runs on, and its text report ends quietly
-//! when the reader closes the pipe.
+//! The text reports of `viaduct`: the quasi-elastic table of `viaduct geometry`, and every long
+//! report ending quietly when its reader closes the pipe (`viaduct geometry | head`).
 
 use std::io::Read;
 use std::process::{Command, Stdio};
@@ -42,10 +42,11 @@ fn quasi_elastic_points_soften_the_small_amplitude_conicity_only() {
     );
 }
 
-#[test]
-fn a_reader_that_stops_early_ends_the_report_quietly() {
+/// Run `viaduct ARGS`, read the first bytes of its output, close the pipe, and return the exit
+/// status and standard error.
+fn stop_reading_early(args: &[&str]) -> (std::process::ExitStatus, String) {
     let mut child = Command::new(env!("CARGO_BIN_EXE_viaduct"))
-        .args(["geometry", "--dy-step", "0.00001"])
+        .args(args)
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()
@@ -65,9 +66,20 @@ fn a_reader_that_stops_early_ends_the_report_quietly() {
         .expect("stderr")
         .read_to_string(&mut err)
         .expect("stderr");
-    let status = child.wait().expect("wait");
-    assert!(
-        status.success() && !err.contains("panicked"),
-        "status {status}, stderr: {err}"
-    );
+    (child.wait().expect("wait"), err)
+}
+
+#[test]
+fn a_reader_that_stops_early_ends_the_report_quietly() {
+    // Longer than a pipe's buffer (64 KiB), so the report is still being written when the reader
+    // has gone: 2001 rows of geometry, ≈ 200 kB. (`modes` and `stability` write through the same
+    // `commands::emit`; their reports are shorter than a pipe's buffer, where a closed pipe is a
+    // race rather than a certainty.)
+    for args in [&["geometry", "--dy-step", "0.00001"][..]] {
+        let (status, err) = stop_reading_early(args);
+        assert!(
+            status.success() && !err.contains("panicked"),
+            "viaduct {args:?}: status {status}, stderr: {err}"
+        );
+    }
 }
