@@ -75,11 +75,10 @@ fn a_reader_that_stops_early_ends_the_report_quietly() {
     // has gone: 2001 rows of geometry, ≈ 200 kB. (`modes` and `stability` write through the same
     // `commands::emit`; their reports are shorter than a pipe's buffer, where a closed pipe is a
     // race rather than a certainty.)
-    for args in [&["geometry", "--dy-step", "0.00001"][..]] {
-        let (status, err) = stop_reading_early(args);
-        assert!(
-            status.success() && !err.contains("panicked"),
-            "viaduct {args:?}: status {status}, stderr: {err}"
-        );
-    }
+    let args = ["geometry", "--dy-step", "0.00001"];
+    let (status, err) = stop_reading_early(&args);
+    assert!(
+        status.success() && !err.contains("panicked"),
+        "viaduct {args:?}: status {status}, stderr: {err}"
+    );
 }
