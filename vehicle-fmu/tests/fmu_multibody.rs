@@ -120,6 +120,7 @@ fn train_outputs(train: &Train) -> Vec<f64> {
             m.y_over_q[0],
             m.y_over_q[1],
             m.sum_y,
+            m.dy,
         ]);
     }
     out
