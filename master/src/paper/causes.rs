@@ -83,8 +83,9 @@ pub fn carbody_sway(train_json: &str, car_type: &str, origin: &str) -> Result<Sw
     })
 }
 
-/// The train description the vehicle runs of the paper matrix use, and the car type whose sway is
-/// reported: the paper's 8 identical cars, or the shipped ICE 3's end car on the reduced model.
+/// The train description that the vehicle runs of the paper matrix use, and the car type whose
+/// sway is reported: the paper's 8 identical cars, or the shipped ICE 3's end car on the reduced
+/// model.
 pub fn paper_train(reduced: bool) -> (String, &'static str) {
     if reduced {
         (vehicle_fmu::train::ICE3_JSON.to_string(), "end_front")
