@@ -687,18 +687,28 @@ mod tests {
             record("2a-350", &[("car4.ay", 0.21)]),
             record("2a-350-low", &[("car4.ay", 0.12)]),
         ];
+        with_evidence(&records, None, comparisons)
+    }
+
+    /// The Las Piedras focus (span 11, car 4, wheelset 13) with `flange_root`, and the evidence of
+    /// `records` at 350 km/h handed to `f`.
+    fn with_evidence<R>(
+        records: &[RunRecord],
+        flange_root: Option<ContactJump>,
+        f: impl FnOnce(&Evidence<'_>) -> R,
+    ) -> R {
         let focus = Focus {
             point: "span11_mid".into(),
             span_m: 63.5,
             rail_height_m: 2.55,
             car: 4,
             wheelset: 13,
-            flange_root: None,
+            flange_root,
         };
         let st = statics();
         let causes = Causes::default();
-        comparisons(&Evidence {
-            records: &records,
+        f(&Evidence {
+            records,
             focus: &focus,
             kmh: 350.0,
             speeds: &[350.0],
@@ -773,34 +783,16 @@ mod tests {
                     ("wheelset13.flange_root_s", 0.223),
                 ],
             )];
-            let focus = Focus {
-                point: "span11_mid".into(),
-                span_m: 63.5,
-                rail_height_m: 2.55,
-                car: 4,
-                wheelset: 13,
-                flange_root: Some(ContactJump {
-                    dy_before_m: 4.86e-3,
-                    dy_after_m: 4.88e-3,
-                    gamma_before_rad: 0.125,
-                    gamma_after_rad: 0.30,
-                    jump_m: 0.011,
-                }),
+            let jump = ContactJump {
+                dy_before_m: 4.86e-3,
+                dy_after_m: 4.88e-3,
+                gamma_before_rad: 0.125,
+                gamma_after_rad: 0.30,
+                jump_m: 0.011,
             };
-            let st = statics();
-            let causes = Causes::default();
-            let e = Evidence {
-                records: &records,
-                focus: &focus,
-                kmh: 350.0,
-                speeds: &[350.0],
-                reduced: false,
-                statics: &st,
-                causes: &causes,
-                sway: None,
-                axle_load_n: 152_055.0,
-            };
-            flange_root_sentences(&e, 350.0).join(" ")
+            with_evidence(&records, Some(jump), |e| {
+                flange_root_sentences(e, 350.0).join(" ")
+            })
         };
         let past = at(5.85e-3, 7.3e3);
         // Q0 = 76.03 kN: Q0 tan 0.125 = 9.55 kN, Q0 tan 0.30 = 23.52 kN; 7.3/15 = 0.49.
