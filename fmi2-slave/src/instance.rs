@@ -823,24 +823,39 @@ impl<M: Model> Instance<M> {
     // ---------------------------------------------------------------- FMU state
 
     fn snapshot(&self) -> Snapshot {
-        // A model built from values that have changed since (initialization mode) is stale: the
-        // snapshot keeps the values only, and the model is rebuilt from them when needed.
-        let model_current = self.model_initialized && !self.dirty;
-        let mut model_bytes = Vec::new();
-        if model_current {
-            self.model.save_state(&mut model_bytes);
-        }
-        Snapshot {
+        let mut snap = Snapshot {
             phase: self.phase,
             time: self.time,
             start_time: self.start_time,
             stop_time: self.stop_time,
             last_successful_time: self.last_successful_time,
-            model_initialized: model_current,
+            model_initialized: false,
             dirty: self.dirty,
-            values: self.values.clone(),
-            model_bytes,
+            values: Values::default(),
+            model_bytes: Vec::new(),
+        };
+        self.snapshot_into(&mut snap);
+        snap
+    }
+
+    /// Overwrite `snap` with the current state, reusing its buffers: the master of an implicit
+    /// scheme saves a state at every step.
+    fn snapshot_into(&self, snap: &mut Snapshot) {
+        // A model built from values that have changed since (initialization mode) is stale: the
+        // snapshot keeps the values only, and the model is rebuilt from them when needed.
+        let model_current = self.model_initialized && !self.dirty;
+        snap.model_bytes.clear();
+        if model_current {
+            self.model.save_state(&mut snap.model_bytes);
         }
+        snap.phase = self.phase;
+        snap.time = self.time;
+        snap.start_time = self.start_time;
+        snap.stop_time = self.stop_time;
+        snap.last_successful_time = self.last_successful_time;
+        snap.model_initialized = model_current;
+        snap.dirty = self.dirty;
+        snap.values.clone_from(&self.values);
     }
 
     pub fn owns(&self, handle: *mut Snapshot) -> bool {
@@ -853,11 +868,26 @@ impl<M: Model> Instance<M> {
         self.owns(handle).then(|| unsafe { &*handle })
     }
 
+    /// The snapshot behind a live handle, borrowed apart from `self`: it lives in its own
+    /// allocation and is freed only by fmi2FreeFMUstate, which cannot run while it is borrowed
+    /// (the FMI functions of one instance are not called concurrently).
+    fn detached_snapshot<'a>(&self, handle: *mut Snapshot) -> Option<&'a Snapshot> {
+        // SAFETY: owned addresses come from Box::into_raw and are removed from the list when freed.
+        self.owns(handle).then(|| unsafe { &*handle })
+    }
+
     /// fmi2GetFMUstate: a new handle when `*handle` is null, else the given (owned) one is updated.
     pub fn get_fmu_state(&mut self, handle: &mut *mut Snapshot) -> Status {
         let f = "fmi2GetFMUstate";
         if let Err(s) = self.check_phase(f, allowed::FMU_STATE) {
             return s;
+        }
+        if self.owns(*handle) {
+            // SAFETY: the address is one of ours (created by Box::into_raw, not yet freed); the
+            // snapshot lives in its own allocation, apart from the instance.
+            let snap = unsafe { &mut **handle };
+            self.snapshot_into(snap);
+            return Status::Ok;
         }
         let snap = self.snapshot();
         self.store_snapshot(f, handle, snap)
@@ -886,7 +916,7 @@ impl<M: Model> Instance<M> {
         if let Err(s) = self.check_phase(f, allowed::FMU_STATE) {
             return s;
         }
-        let Some(snap) = self.live_snapshot(handle).cloned() else {
+        let Some(snap) = self.detached_snapshot(handle) else {
             return self.err(&format!(
                 "{f}: FMU state handle {handle:p} is not a live state of this instance"
             ));
@@ -894,7 +924,7 @@ impl<M: Model> Instance<M> {
         self.restore(f, snap)
     }
 
-    fn restore(&mut self, f: &str, snap: Snapshot) -> Status {
+    fn restore(&mut self, f: &str, snap: &Snapshot) -> Status {
         if snap.values.len() != self.info.variables.len() {
             return self.err(&format!(
                 "{f}: the FMU state belongs to another variable table"
@@ -917,7 +947,7 @@ impl<M: Model> Instance<M> {
         self.last_successful_time = snap.last_successful_time;
         self.model_initialized = snap.model_initialized;
         self.dirty = snap.dirty || !snap.model_initialized;
-        self.values = snap.values;
+        self.values.clone_from(&snap.values);
         Status::Ok
     }
 

@@ -5,13 +5,34 @@ use crate::ModelInfo;
 
 /// Values of every variable (one slot per vr in each typed array; only the slot of the variable's own
 /// type is meaningful). Input derivatives (order 1) live next to the Real values.
-#[derive(Clone, Debug, PartialEq, Default)]
+#[derive(Debug, PartialEq, Default)]
 pub struct Values {
     pub(crate) real: Vec<f64>,
     pub(crate) real_der: Vec<f64>,
     pub(crate) integer: Vec<i32>,
     pub(crate) boolean: Vec<bool>,
     pub(crate) string: Vec<String>,
+}
+
+impl Clone for Values {
+    fn clone(&self) -> Self {
+        Values {
+            real: self.real.clone(),
+            real_der: self.real_der.clone(),
+            integer: self.integer.clone(),
+            boolean: self.boolean.clone(),
+            string: self.string.clone(),
+        }
+    }
+
+    /// Field by field, reusing the allocations (a rollback copies the table at every pass).
+    fn clone_from(&mut self, other: &Self) {
+        self.real.clone_from(&other.real);
+        self.real_der.clone_from(&other.real_der);
+        self.integer.clone_from(&other.integer);
+        self.boolean.clone_from(&other.boolean);
+        self.string.clone_from(&other.string);
+    }
 }
 
 impl Values {

@@ -7,6 +7,7 @@
 //! `wheelset_output(k)` and the monitors; `save_state` / `restore_state` for rollback.
 
 pub mod car;
+pub mod car_pool;
 pub mod state_bytes;
 pub mod statics;
 pub mod track;
@@ -172,8 +173,9 @@ pub struct Train {
     time: f64,
     /// Newton iterations of the last internal step, summed over cars (statistics).
     pub last_iterations: usize,
-    /// Threads the cars are stepped on (1: the calling thread only); results do not depend on it.
-    threads: usize,
+    /// The threads the cars are stepped on (1: the calling thread only); results do not depend
+    /// on their number.
+    pool: car_pool::CarPool,
 }
 
 impl Train {
@@ -281,6 +283,7 @@ impl Train {
             n_ws
         ];
         let backup = vec![CarState::zero(); cars.len()];
+        let pool = car_pool::CarPool::new(default_threads().min(cars.len().max(1)));
         let mut train = Self {
             config,
             settings,
@@ -293,7 +296,7 @@ impl Train {
             backup_valid: false,
             time: t0,
             last_iterations: 0,
-            threads: default_threads(),
+            pool,
         };
         train.equilibrate()?;
         Ok(train)
@@ -302,12 +305,15 @@ impl Train {
     /// Step the cars on `threads` threads (at least 1; more than the cars are not used). The
     /// results are bit for bit the same for every count.
     pub fn set_threads(&mut self, threads: usize) {
-        self.threads = threads.max(1);
+        let threads = threads.clamp(1, self.cars.len().max(1));
+        if threads != self.pool.threads() {
+            self.pool = car_pool::CarPool::new(threads);
+        }
     }
 
-    /// Threads the cars are stepped on.
+    /// Threads the cars are stepped on (at most one per car).
     pub fn threads(&self) -> usize {
-        self.threads
+        self.pool.threads()
     }
 
     /// Number of wheelsets K.
@@ -391,14 +397,13 @@ impl Train {
             *b = car.state;
         }
         self.backup_valid = true;
-        // The cars couple only through the track inputs, which are fixed over the step, so they
-        // are stepped on `threads` threads, each a contiguous run of cars: every car does the same
-        // arithmetic whatever the thread count, and the first failure in car order is reported,
-        // as when stepping them one after the other.
+        // The cars couple only through the track inputs, which are fixed over the step, so runs
+        // of cars are stepped side by side (`car_pool`); the first failure in car order is
+        // reported, as when stepping them one after the other.
         let contacts = &self.contacts;
         let inputs = &self.inputs;
         let newton = &self.settings.newton;
-        let run = |cars: &mut [Car]| -> (usize, Option<VehicleError>) {
+        let run = |cars: &mut [Car]| -> car_pool::RunResult {
             let mut iterations = 0;
             for car in cars.iter_mut() {
                 let contact = &contacts[car.contact_model];
@@ -413,33 +418,7 @@ impl Train {
             }
             (iterations, None)
         };
-        let threads = self.threads.clamp(1, self.cars.len().max(1));
-        let (iterations, failure) = if threads == 1 {
-            run(&mut self.cars)
-        } else {
-            let per = self.cars.len().div_ceil(threads);
-            let mut chunks = self.cars.chunks_mut(per);
-            let first = chunks.next().unwrap_or_default();
-            std::thread::scope(|scope| {
-                let rest: Vec<_> = chunks.map(|c| scope.spawn(|| run(c))).collect();
-                let mut total = run(first);
-                for handle in rest {
-                    let (it, err) = handle.join().unwrap_or_else(|_| {
-                        (
-                            0,
-                            Some(VehicleError::State {
-                                reason: "a car's step panicked on its thread".into(),
-                            }),
-                        )
-                    });
-                    total.0 += it;
-                    if total.1.is_none() {
-                        total.1 = err;
-                    }
-                }
-                total
-            })
-        };
+        let (iterations, failure) = self.pool.run(&mut self.cars, &run);
         if let Some(e) = failure {
             for (car, b) in self.cars.iter_mut().zip(self.backup.iter()) {
                 car.state = *b;

@@ -51,9 +51,6 @@ pub struct HostedParticipant {
     monitors_fresh: bool,
 }
 
-/// Thread count variable of the project's vehicle FMU.
-use vehicle_fmu::vehicle::THREADS_ENV as VEHICLE_THREADS_ENV;
-
 impl HostedParticipant {
     /// Start a host for `fmu` as instance `name` and set `values` there.
     pub fn spawn(
@@ -82,13 +79,6 @@ impl HostedParticipant {
             .stderr(Stdio::inherit());
         if let Some(mb) = opts.memory_limit_mb {
             cmd.arg("--memory-limit-mb").arg(mb.to_string());
-        }
-        // The project's vehicle FMU steps its cars on several threads; inside a host they compete
-        // with the master and the other hosts at every round trip (measured: +86 % wall on the
-        // main job with two threads on two cores, none with one; docs/robustness.md). One thread
-        // there unless the user chose a count. Other FMUs ignore the variable.
-        if std::env::var_os(VEHICLE_THREADS_ENV).is_none() {
-            cmd.env(VEHICLE_THREADS_ENV, "1");
         }
         let mut child = cmd
             .spawn()
