@@ -16,6 +16,20 @@ pub fn emit(text: &str) -> CmdResult {
     }
 }
 
+/// Give each of `jobs` simulations that run at once (threads of this process, or its child
+/// processes) its share of the cores for the vehicle FMU's car threads, unless the user set
+/// `VIADUCT_VEHICLE_THREADS`. Those threads poll for work between steps
+/// (`vehicle-fmu/src/vehicle/car_pool.rs`), so more of them than cores slow every run down.
+/// Call it before the jobs start: the FMUs read the variable when they build their train.
+pub fn share_cores(jobs: usize) {
+    use vehicle_fmu::vehicle::THREADS_ENV;
+    if jobs <= 1 || std::env::var_os(THREADS_ENV).is_some() {
+        return;
+    }
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    std::env::set_var(THREADS_ENV, (cores / jobs).max(1).to_string());
+}
+
 pub mod compare;
 pub mod contact;
 pub mod export_ssp;

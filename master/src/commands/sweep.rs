@@ -129,6 +129,7 @@ pub fn run(args: SweepArgs) -> CmdResult {
                         .map(|n| n.get())
                         .unwrap_or(1),
                 };
+                super::share_cores(jobs);
                 run_local(&plan, &viaduct, jobs, verbose);
             }
             Executor::Dask => {

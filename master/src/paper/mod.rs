@@ -316,6 +316,7 @@ pub fn run(o: &PaperOptions) -> Result<Outcome, Box<dyn std::error::Error + Send
             out.display()
         );
     }
+    crate::commands::share_cores(threads);
     let outcomes = jobs::run_all(job_list, threads, &NEVER, o.verbose, o.force);
 
     let mut records = Vec::new();
