@@ -1,11 +1,12 @@
 //! Worker threads that step runs of cars side by side, started once per train.
 //!
 //! The cars of a train couple only through the track inputs, which are fixed over a communication
-//! step (paper A3), so contiguous runs of cars can be stepped at the same time. Starting threads at
-//! every step costs more than the step itself on a small machine (measured: an 8-car step of
-//! ≈ 0.7 ms took ≈ 0.9 ms longer with two freshly spawned threads than on one), so the workers are
-//! started when the train is built, wait on a condition variable between steps and are joined when
-//! the train is dropped — before an FMU's shared library can be unloaded.
+//! step (paper A3), so contiguous runs of cars can be stepped at the same time. A thread started
+//! per step would cost more than the step itself on a small machine (measured on 2 virtual cores:
+//! an 8-car step of ≈ 0.7 ms takes ≈ 0.9 ms longer with two freshly spawned threads than on one),
+//! so the workers are started when the train is built, poll and then sleep between steps (see
+//! `SPIN`) and are joined when the train is dropped — before an FMU's shared library can be
+//! unloaded.
 //!
 //! Every car does the same arithmetic whichever thread runs it, so results do not depend on the
 //! number of threads.
