@@ -862,16 +862,11 @@ impl<M: Model> Instance<M> {
         !handle.is_null() && self.snapshots.contains(&(handle as usize))
     }
 
-    /// The snapshot behind a handle, if it is a live one of this instance.
-    fn live_snapshot(&self, handle: *mut Snapshot) -> Option<&Snapshot> {
-        // SAFETY: owned addresses come from Box::into_raw and are removed from the list when freed.
-        self.owns(handle).then(|| unsafe { &*handle })
-    }
-
-    /// The snapshot behind a live handle, borrowed apart from `self`: it lives in its own
-    /// allocation and is freed only by fmi2FreeFMUstate, which cannot run while it is borrowed
-    /// (the FMI functions of one instance are not called concurrently).
-    fn detached_snapshot<'a>(&self, handle: *mut Snapshot) -> Option<&'a Snapshot> {
+    /// The snapshot behind a handle, if it is a live one of this instance. It is borrowed apart
+    /// from `self`: it lives in its own allocation and is freed only by fmi2FreeFMUstate, which
+    /// cannot run while it is borrowed (the FMI functions of one instance are not called
+    /// concurrently), so a restore can read it while it writes the instance.
+    fn live_snapshot<'a>(&self, handle: *mut Snapshot) -> Option<&'a Snapshot> {
         // SAFETY: owned addresses come from Box::into_raw and are removed from the list when freed.
         self.owns(handle).then(|| unsafe { &*handle })
     }
@@ -916,7 +911,7 @@ impl<M: Model> Instance<M> {
         if let Err(s) = self.check_phase(f, allowed::FMU_STATE) {
             return s;
         }
-        let Some(snap) = self.detached_snapshot(handle) else {
+        let Some(snap) = self.live_snapshot(handle) else {
             return self.err(&format!(
                 "{f}: FMU state handle {handle:p} is not a live state of this instance"
             ));

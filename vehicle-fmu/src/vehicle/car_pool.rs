@@ -285,7 +285,12 @@ fn serve(mailbox: &Mailbox) {
                 (*a.part)(a.run)
             }))
             .unwrap_or_else(|_| panicked()),
-            None => (0, None),
+            None => (
+                0,
+                Some(VehicleError::State {
+                    reason: "a car thread was woken without a run of cars".into(),
+                }),
+            ),
         };
         *lock(&mailbox.result) = Some(result);
         mailbox.state.store(DONE, Ordering::Release);
