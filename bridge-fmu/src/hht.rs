@@ -10,6 +10,10 @@
 
 use crate::sparse::{FactorError, Pattern, SparseCholesky};
 
+/// Relative change of the step below which K* is not refactorised: a few hundred ulps, far below
+/// any step change a user makes on purpose, far above the rounding of t_{n+1} − t_n.
+pub const SAME_STEP: f64 = 1e-12;
+
 /// Rayleigh coefficients (a₀, a₁) of C = a₀ M + a₁ K giving ratio ζ at ω₁ and ω₂ (rad/s):
 /// ζ(ω) = a₀/(2ω) + a₁ω/2 (Clough & Penzien 1993 eq. 12-33).
 pub fn rayleigh_coefficients(zeta: f64, w1: f64, w2: f64) -> (f64, f64) {
@@ -181,12 +185,15 @@ impl HhtIntegrator {
         self.params
     }
 
-    /// Change the step; refactorises K* on the same pattern (no allocation) only if h changed.
+    /// Change the step; refactorises K* on the same pattern (no allocation) only if h changed by
+    /// more than rounding (`SAME_STEP`). A step within rounding of the factorised one is taken
+    /// with the factorised one: a master's t_{n+1} − t_n on a grid of equal steps varies by a few
+    /// ulps from window to window, and would otherwise refactorise K* at almost every window.
     pub fn set_step_size(&mut self, h: f64) -> Result<(), HhtError> {
         if !(h.is_finite() && h > 0.0) {
             return Err(HhtError::Step(h));
         }
-        if h != self.h {
+        if (h - self.h).abs() > SAME_STEP * self.h {
             let s = self.params.coefficients(h);
             let al = self.params.alpha;
             let cm = s.c0 + (1.0 - al) * s.c1 * self.a0r;
@@ -332,6 +339,59 @@ mod tests {
         }
         let amplitude = (s.0 * s.0 + m * s.1 * s.1 / k).sqrt();
         assert!((amplitude - 1.0).abs() < 1e-9, "{amplitude}");
+    }
+
+    /// Two masses on springs (a 2×2 system) stepped with jittered steps t_{n+1} − t_n of a grid:
+    /// the factorised step is kept (same bits as the exact step), while a real change of the step
+    /// refactorises and gives the bits of an integrator built for the new step.
+    #[test]
+    fn rounding_jitter_of_the_step_keeps_the_factorisation_and_a_real_change_does_not() {
+        let pattern = Pattern::from_entries(2, &[(0, 0), (0, 1), (1, 0), (1, 1)]);
+        let at = |r: usize, c: usize| pattern.position(r, c).unwrap();
+        let mut k = vec![0.0; pattern.nnz()];
+        let mut m = vec![0.0; pattern.nnz()];
+        for (r, c, kv, mv) in [
+            (0, 0, 3e4, 2.0),
+            (0, 1, -1e4, 0.0),
+            (1, 0, -1e4, 0.0),
+            (1, 1, 1e4, 1.0),
+        ] {
+            k[at(r, c)] = kv;
+            m[at(r, c)] = mv;
+        }
+        let h = 1e-3;
+        let build = |h: f64| {
+            let mut i = HhtIntegrator::new(&pattern, &k, &m, (0.1, 1e-4), 0.05, h).unwrap();
+            i.u[0] = 1e-3;
+            i
+        };
+        let (f0, f1) = ([10.0, 0.0], [12.0, -1.0]);
+        let mut exact = build(h);
+        let mut jittered = build(h);
+        for n in 0..1000 {
+            let hn = (n + 1) as f64 * h - n as f64 * h;
+            assert!((hn - h).abs() <= SAME_STEP * h);
+            exact.step(&f0, &f1);
+            jittered.set_step_size(hn).unwrap();
+            jittered.step(&f0, &f1);
+        }
+        assert!(jittered.step_size() == h);
+        assert!(exact.u == jittered.u && exact.v == jittered.v && exact.a == jittered.a);
+
+        let mut changed = build(h);
+        let mut fresh = build(2.0 * h);
+        changed.set_step_size(2.0 * h).unwrap();
+        assert!(changed.step_size() == 2.0 * h);
+        for _ in 0..100 {
+            changed.step(&f0, &f1);
+            fresh.step(&f0, &f1);
+        }
+        assert!(
+            changed.u == fresh.u && changed.v == fresh.v,
+            "{:?} vs {:?}",
+            changed.u,
+            fresh.u
+        );
     }
 
     /// Rayleigh damping from two frequencies gives exactly ζ at both of them.

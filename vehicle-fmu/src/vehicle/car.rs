@@ -2,6 +2,7 @@
 //! the wheel–rail contact forces (paper eq. 1–2). Cars are independent (paper A3), so each car is
 //! a small dense system (31 DOFs) solved on its own with stack-allocated nalgebra matrices.
 
+use super::condensed::CarLu;
 use super::track::{TrackInput, TrackKinematics};
 use super::track_layer::{LayerMatrix, LayerState, LayerVector, TrackLayer};
 use crate::contact::{ContactError, WheelsetContact, WheelsetForces, WheelsetRelativeState};
@@ -9,7 +10,7 @@ use crate::integrator::NewmarkStep;
 use crate::multibody::layout::{wheelset, WHEELSETS, WHEELSET_DOFS};
 use crate::multibody::maxwell::{maxwell_state_after, maxwell_step, MaxwellStep};
 use crate::multibody::{CarMatrices, CarMatrix, CarVector, ANTI_YAW_PER_CAR};
-use nalgebra::{Const, SMatrix, LU};
+use nalgebra::SMatrix;
 
 /// Load components a wheelset puts on the track (fy, fz, mx), the rows the track layer couples to.
 const TRACK_LOADS: usize = 3;
@@ -59,8 +60,11 @@ impl CarState {
 pub enum JacobianUpdate {
     /// Full Newton: rebuilt at every iteration.
     EveryIteration,
-    /// Modified Newton: rebuilt at the first iteration of every step (and at every iteration from
-    /// the fifth on, if it gets that far).
+    /// Modified Newton: rebuilt at the first two iterations of every step (and at every iteration
+    /// from the fifth on, if it gets that far). The first Jacobian is taken at the predictor, whose
+    /// wheel loads are often 1.5 times the converged ones (the Hertz stiffness, ∝ N^1/3, is then
+    /// 15 % too high and the iteration contracts only by ≈ 0.1 per step); the second, after one
+    /// correction, is close enough for the rest.
     EveryStep,
     /// Kept across steps of equal length; rebuilt when Newton needs more than 3 iterations.
     Adaptive,
@@ -92,7 +96,7 @@ pub enum CarStepError {
 /// Cached factorised Newton matrix.
 #[derive(Debug, Clone)]
 struct Factor {
-    lu: LU<f64, Const<{ crate::multibody::CAR_DOFS }>, Const<{ crate::multibody::CAR_DOFS }>>,
+    lu: CarLu,
     h: f64,
     /// The track layers' blocks, condensed out of `lu` (Schur complement on the car's DOFs).
     layers: Option<[LayerFactor; WHEELSETS]>,
@@ -386,15 +390,22 @@ impl Car {
             ay_steps[j] = maxwell_step(ay.stiffness, ay.damping, st.h, u0, s0.dashpot[j]);
             f_int0 += ay.stiffness * (u0 - s0.dashpot[j]) * ay.elongation;
         }
-        // Track layers: internal forces at t0; the Newton iteration starts from the rails where
-        // they are (their stiff vibration on the pads makes an extrapolated start separate wheel
-        // and rail in the first iterate).
+        // Track layers: internal forces at t0. The Newton iteration starts from the layers carried
+        // along with their base over the step, pad and ballast deformed as at t0: the base moves
+        // by up to ~0.1 mm per step under a train at speed (irregularities, deck motion), and a
+        // layer held where it was would start the contact that much too deep; an extrapolated
+        // start instead (the car's predictor) separates wheel and rail in the first iterate,
+        // because the rails vibrate stiffly on the pads.
         let mut fl0 = [LayerVector::zeros(); WHEELSETS];
         let mut lay1 = s0.layer;
         if let Some(l) = &layer {
             for w in 0..WHEELSETS {
                 let ls = &s0.layer[w];
-                fl0[w] = l.internal_force(&ls.u, &ls.v, &inputs[w].at(t0), &s0.contact[w].on_track);
+                let b0 = inputs[w].at(t0);
+                fl0[w] = l.internal_force(&ls.u, &ls.v, &b0, &s0.contact[w].on_track);
+                if start == Start::Predictor {
+                    lay1[w].u = ls.u + TrackLayer::base_shift(&b0, &bases[w]);
+                }
             }
         }
 
@@ -454,7 +465,7 @@ impl Car {
                 JacobianUpdate::EveryIteration => true,
                 // Modified Newton, turning into full Newton when it converges slowly (kinks of the
                 // contact geometry, saturation of the creep forces).
-                JacobianUpdate::EveryStep => iter == 0 || iter >= 4,
+                JacobianUpdate::EveryStep => iter <= 1 || iter >= 4,
                 JacobianUpdate::Adaptive => self.factor.is_none() || iter >= 3,
             };
             if rebuild {
@@ -523,7 +534,7 @@ impl Car {
                     }
                 }
                 self.factor = Some(Factor {
-                    lu: LU::new(j),
+                    lu: CarLu::new(&j).ok_or(CarStepError::Singular)?,
                     h: st.h,
                     layers: layer_factors,
                 });
@@ -766,6 +777,15 @@ pub(super) mod tests {
                 .unwrap();
         }
         car
+    }
+
+    /// The shipped car's Newton matrix ties each wheelset only to the bodies (primary suspension)
+    /// and to itself (contact), so its factorisation takes the condensed path.
+    #[test]
+    fn newton_matrix_of_the_car_is_factorised_condensed() {
+        let car = released(CarVector::zeros(), 2, JacobianUpdate::EveryStep);
+        let factor = car.factor.as_ref().expect("factorised");
+        assert!(matches!(factor.lu, CarLu::Condensed(_)));
     }
 
     /// Unit vector of one DOF.

@@ -8,6 +8,7 @@
 
 pub mod car;
 pub mod car_pool;
+pub mod condensed;
 pub mod state_bytes;
 pub mod statics;
 pub mod track;

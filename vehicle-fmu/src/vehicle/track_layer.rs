@@ -97,6 +97,14 @@ impl TrackLayer {
         }
     }
 
+    /// The displacement that carries both layer bodies along with the base from `from` to `to`,
+    /// leaving pad and ballast as deformed as they were (y, z, θx of rail and sleeper).
+    #[inline]
+    pub fn base_shift(from: &TrackKinematics, to: &TrackKinematics) -> LayerVector {
+        let d = [to.y - from.y, to.z - from.z, to.rx - from.rx];
+        LayerVector::from([d[0], d[1], d[2], d[0], d[1], d[2]])
+    }
+
     /// Internal force f_L = K_L u + C_L u̇ − (base terms) − [P; 0]: the layer's equation of motion is
     /// M_L ü + f_L = 0.
     #[inline]
@@ -214,6 +222,39 @@ mod tests {
         for (got, want) in [(b.fy, load.fy), (b.fz, load.fz), (b.mx, load.mx)] {
             assert!((got - want).abs() < 1e-9 * want.abs(), "{got} vs {want}");
         }
+    }
+
+    /// Carried along with its base, a statically loaded layer stays in equilibrium with the same
+    /// load on the base: the shift deforms neither pad nor ballast.
+    #[test]
+    fn base_shift_keeps_pad_and_ballast_deformation() {
+        let layer = TrackLayer::new(&config());
+        let from = TrackKinematics {
+            y: 1e-3,
+            z: -2e-3,
+            rx: 1e-4,
+            ..TrackKinematics::default()
+        };
+        let to = TrackKinematics {
+            y: 1.2e-3,
+            z: -2.5e-3,
+            rx: -3e-5,
+            ..TrackKinematics::default()
+        };
+        let load = TrackLoad {
+            fy: 2.0e4,
+            fz: -1.6e5,
+            mx: 3.0e3,
+        };
+        let mut s = layer.static_state(&from, &load);
+        s.u += TrackLayer::base_shift(&from, &to);
+        let f = layer.internal_force(&s.u, &s.v, &to, &load);
+        assert!(
+            f.amax() < 1e-8,
+            "shifted static state is in equilibrium: {f}"
+        );
+        let moved = layer.static_state(&to, &load);
+        assert!((s.u - moved.u).amax() < 1e-15, "{} vs {}", s.u, moved.u);
     }
 
     /// The vertical chain on a fixed base has the two-mass natural frequencies of
