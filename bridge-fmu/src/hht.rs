@@ -239,14 +239,12 @@ impl HhtIntegrator {
             self.t1[i] = self.u[i] + self.a1r * cv;
             self.t2[i] = self.a0r * cv - p;
         }
-        self.pattern.mul(&self.k, &self.t1, &mut self.rhs);
+        // rhs = F_α − K t1 − M t2 with F_α = (1 − α) F₁ + α F₀.
         for i in 0..n {
-            self.t1[i] = (1.0 - al) * f1[i] + al * f0[i] - self.rhs[i];
+            self.rhs[i] = (1.0 - al) * f1[i] + al * f0[i];
         }
-        self.pattern.mul(&self.m, &self.t2, &mut self.rhs);
-        for i in 0..n {
-            self.rhs[i] = self.t1[i] - self.rhs[i];
-        }
+        self.pattern
+            .sub_mul2(&mut self.rhs, (&self.k, &self.t1), (&self.m, &self.t2));
         self.chol.solve_in_place(&mut self.rhs);
         let h = self.h;
         let g = self.params.gamma;

@@ -59,11 +59,26 @@ impl Pattern {
     pub fn mul(&self, vals: &[f64], x: &[f64], y: &mut [f64]) {
         // Symmetric: column j of A is row j, so y_j = Σ_i A_ij x_i over column j.
         for (j, yj) in y.iter_mut().enumerate().take(self.n) {
-            let mut s = 0.0;
-            for p in self.col_ptr[j]..self.col_ptr[j + 1] {
-                s += vals[p] * x[self.row_idx[p]];
+            let (s, e) = (self.col_ptr[j], self.col_ptr[j + 1]);
+            let mut sum = 0.0;
+            for (a, &i) in vals[s..e].iter().zip(&self.row_idx[s..e]) {
+                sum += a * x[i];
             }
-            *yj = s;
+            *yj = sum;
+        }
+    }
+
+    /// y ← y − A x − B z for two matrices on this pattern, in one pass over it: the same sums, in
+    /// the same order, as `mul` with A and with B, subtracted in that order.
+    pub fn sub_mul2(&self, y: &mut [f64], (a, x): (&[f64], &[f64]), (b, z): (&[f64], &[f64])) {
+        for (j, yj) in y.iter_mut().enumerate().take(self.n) {
+            let (s, e) = (self.col_ptr[j], self.col_ptr[j + 1]);
+            let (mut sa, mut sb) = (0.0, 0.0);
+            for ((va, vb), &i) in a[s..e].iter().zip(&b[s..e]).zip(&self.row_idx[s..e]) {
+                sa += va * x[i];
+                sb += vb * z[i];
+            }
+            *yj = *yj - sa - sb;
         }
     }
 
@@ -171,5 +186,40 @@ impl SparseCholesky {
     /// Number of stored values in the factor L.
     pub fn factor_nnz(&self) -> usize {
         self.l_values.len()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The fused product gives the bits of the two separate products subtracted in turn.
+    #[test]
+    fn fused_products_equal_the_separate_ones() {
+        let n = 7;
+        let entries: Vec<(usize, usize)> = (0..n - 1).map(|i| (i + 1, i)).chain([(6, 0)]).collect();
+        let p = Pattern::from_entries(n, &entries);
+        let vals = |seed: f64| -> Vec<f64> {
+            (0..p.nnz())
+                .map(|i| (seed * (i as f64 + 1.0)).sin())
+                .collect()
+        };
+        let (a, b) = (vals(0.7), vals(1.3));
+        let x: Vec<f64> = (0..n).map(|i| 1.0 + 0.1 * i as f64).collect();
+        let z: Vec<f64> = (0..n).map(|i| (i as f64).cos()).collect();
+        let f: Vec<f64> = (0..n).map(|i| 3.0 - i as f64).collect();
+        let (mut ax, mut bz) = (vec![0.0; n], vec![0.0; n]);
+        p.mul(&a, &x, &mut ax);
+        p.mul(&b, &z, &mut bz);
+        let mut y = f.clone();
+        p.sub_mul2(&mut y, (&a, &x), (&b, &z));
+        for j in 0..n {
+            assert_eq!(y[j].to_bits(), (f[j] - ax[j] - bz[j]).to_bits(), "row {j}");
+        }
+        // And `mul` is A x: the 7-cycle's row 0 has the diagonal and its neighbours 1 and 6.
+        let expect0 = a[p.position(0, 0).unwrap()] * x[0]
+            + a[p.position(1, 0).unwrap()] * x[1]
+            + a[p.position(6, 0).unwrap()] * x[6];
+        assert!((ax[0] - expect0).abs() < 1e-15);
     }
 }
