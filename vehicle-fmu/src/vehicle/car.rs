@@ -384,11 +384,12 @@ impl Car {
             k_eff: 0.0,
             u_free: 0.0,
         }; ANTI_YAW_PER_CAR];
-        let mut f_int0 = m.damping * s0.v + m.stiffness * s0.q - m.gravity - s0.contact_force;
+        // By reference: a by-value product would copy the 31×31 matrix (nalgebra's Mul for &Matrix).
+        let mut f_int0 = &m.damping * s0.v + &m.stiffness * s0.q - m.gravity - s0.contact_force;
         for (j, ay) in m.anti_yaw.iter().enumerate() {
             let u0 = ay.elongation.dot(&s0.q);
             ay_steps[j] = maxwell_step(ay.stiffness, ay.damping, st.h, u0, s0.dashpot[j]);
-            f_int0 += ay.stiffness * (u0 - s0.dashpot[j]) * ay.elongation;
+            f_int0 += ay.stiffness * (u0 - s0.dashpot[j]) * &ay.elongation;
         }
         // Track layers: internal forces at t0. The Newton iteration starts from the layers carried
         // along with their base over the step, pad and ballast deformed as at t0: the base moves
@@ -447,10 +448,10 @@ impl Car {
                 fc.fixed_rows_mut::<WHEELSET_DOFS>(wheelset(w))
                     .copy_from_slice(&generalized(&forces[w]));
             }
-            let mut f_int1 = m.damping * v1 + m.stiffness * q1 - m.gravity - fc;
+            let mut f_int1 = &m.damping * v1 + &m.stiffness * q1 - m.gravity - fc;
             for (j, ay) in m.anti_yaw.iter().enumerate() {
                 let u1 = ay.elongation.dot(&q1);
-                f_int1 += ay_steps[j].k_eff * (u1 - ay_steps[j].u_free) * ay.elongation;
+                f_int1 += ay_steps[j].k_eff * (u1 - ay_steps[j].u_free) * &ay.elongation;
             }
             let r = m.mass.component_mul(&a1) + (1.0 + alpha) * f_int1 - alpha * f_int0;
             if let Some(l) = &layer {
