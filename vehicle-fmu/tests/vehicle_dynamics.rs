@@ -590,6 +590,9 @@ fn save_restore_reproduces_bits() {
         train.step(i as f64 * h, h).unwrap();
     }
     let snap = train.save_state();
+    // The state carries the contact Jacobians the next step starts with: restoring must give
+    // them back, in memory and through bytes.
+    assert!(snap.cars[0].jacobian.is_some());
     for i in 20..40 {
         train.step(i as f64 * h, h).unwrap();
     }

@@ -36,6 +36,19 @@ pub struct CarState {
     pub contact_lag: [[f64; 2]; WHEELSETS],
     /// Motion of the track layer under each wheelset (all zero without a layer).
     pub layer: [LayerState; WHEELSETS],
+    /// The contact Jacobians of the last Newton matrix built in the step that ended here, which
+    /// the next step's first iteration uses (`JacobianUpdate::EveryStep`); `None` after a state
+    /// set from outside a step. Part of the state, so a restored state steps as it did.
+    pub jacobian: Option<[ContactJacobian; WHEELSETS]>,
+}
+
+/// One wheelset's contact Jacobians in the Newton matrix (`contact_jacobians`): the generalized
+/// contact forces and the load on the track, differentiated by the wheelset's y, z, θx, θz (total:
+/// the Newmark velocity moves with the displacement).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ContactJacobian {
+    pub forces: SMatrix<f64, WHEELSET_DOFS, WHEELSET_DOFS>,
+    pub on_track: SMatrix<f64, TRACK_LOADS, WHEELSET_DOFS>,
 }
 
 impl CarState {
@@ -50,6 +63,7 @@ impl CarState {
             contact_input: [WheelsetRelativeState::default(); WHEELSETS],
             contact_lag: [[0.0; 2]; WHEELSETS],
             layer: [LayerState::default(); WHEELSETS],
+            jacobian: None,
         }
     }
 }
@@ -60,11 +74,13 @@ impl CarState {
 pub enum JacobianUpdate {
     /// Full Newton: rebuilt at every iteration.
     EveryIteration,
-    /// Modified Newton: rebuilt at the first two iterations of every step (and at every iteration
-    /// from the fifth on, if it gets that far). The first Jacobian is taken at the predictor, whose
-    /// wheel loads are often 1.5 times the converged ones (the Hertz stiffness, ∝ N^1/3, is then
-    /// 15 % too high and the iteration contracts only by ≈ 0.1 per step); the second, after one
-    /// correction, is close enough for the rest.
+    /// Modified Newton: at the first iteration of a step the matrix is assembled from the contact
+    /// Jacobians of the previous step's last rebuild (kept in the car's state; computed afresh if
+    /// the state has none); it is rebuilt with new contact Jacobians at the second iteration and
+    /// at every iteration from the fifth on. The second rebuild is there because the first
+    /// iterate, the predictor, is a poor point for the Jacobian: its wheel loads are often 1.5
+    /// times the converged ones (the Hertz stiffness, ∝ N^1/3, 15 % too high) and the iteration
+    /// would contract only by ≈ 0.1 per step; after one correction it contracts quadratically.
     EveryStep,
     /// Kept across steps of equal length; rebuilt when Newton needs more than 3 iterations.
     Adaptive,
@@ -265,6 +281,7 @@ impl Car {
         self.state.contact_force = fc;
         self.state.contact = forces;
         self.state.contact_lag = lag;
+        self.state.jacobian = None;
         self.factor = None;
         Ok(())
     }
@@ -428,6 +445,8 @@ impl Car {
             self.factor = None;
         }
         let mut last = f64::INFINITY;
+        // The contact Jacobians of this step's last fresh rebuild, for the next step.
+        let mut latest = None;
         for iter in 0..newton.max_iterations {
             for i in 0..q1.len() {
                 a1[i] = st.acceleration(q1[i], s0.q[i], s0.v[i], s0.a[i]);
@@ -462,12 +481,15 @@ impl Car {
                 }
             }
 
-            let rebuild = match newton.jacobian {
-                JacobianUpdate::EveryIteration => true,
+            // Whether the matrix is assembled now, and whether with contact Jacobians at this
+            // iterate (`fresh`) or with the ones the state carries from the previous step.
+            let (rebuild, fresh) = match (newton.jacobian, s0.jacobian) {
+                (JacobianUpdate::EveryIteration, _) => (true, true),
+                (JacobianUpdate::EveryStep, Some(_)) if iter == 0 => (true, false),
                 // Modified Newton, turning into full Newton when it converges slowly (kinks of the
                 // contact geometry, saturation of the creep forces).
-                JacobianUpdate::EveryStep => iter <= 1 || iter >= 4,
-                JacobianUpdate::Adaptive => self.factor.is_none() || iter >= 3,
+                (JacobianUpdate::EveryStep, _) => (iter <= 1 || iter >= 4, true),
+                (JacobianUpdate::Adaptive, _) => (self.factor.is_none() || iter >= 3, true),
             };
             if rebuild {
                 if !self.step_matrices.as_ref().is_some_and(|c| c.matches(st)) {
@@ -503,20 +525,33 @@ impl Car {
                     e: SMatrix::zeros(),
                     f: SMatrix::zeros(),
                 }; WHEELSETS];
+                let mut blocks = s0.jacobian.unwrap_or(
+                    [ContactJacobian {
+                        forces: SMatrix::zeros(),
+                        on_track: SMatrix::zeros(),
+                    }; WHEELSETS],
+                );
                 for w in 0..WHEELSETS {
-                    let (block, on_track) = contact_jacobians(
-                        contact,
-                        &q1,
-                        &v1,
-                        w,
-                        &rails[w],
-                        yaw_rates[w],
-                        prev_n[w],
-                        st.dv_dq,
-                        &forces[w],
-                        layer.is_some(),
-                    )
-                    .map_err(|error| CarStepError::Contact { wheelset: w, error })?;
+                    if fresh {
+                        let (forces_jac, on_track) = contact_jacobians(
+                            contact,
+                            &q1,
+                            &v1,
+                            w,
+                            &rails[w],
+                            yaw_rates[w],
+                            prev_n[w],
+                            st.dv_dq,
+                            &forces[w],
+                            layer.is_some(),
+                        )
+                        .map_err(|error| CarStepError::Contact { wheelset: w, error })?;
+                        blocks[w] = ContactJacobian {
+                            forces: forces_jac,
+                            on_track,
+                        };
+                    }
+                    let (block, on_track) = (blocks[w].forces, blocks[w].on_track);
                     let o = wheelset(w);
                     let mut sub = j.fixed_view_mut::<WHEELSET_DOFS, WHEELSET_DOFS>(o, o);
                     sub -= (1.0 + alpha) * block;
@@ -539,6 +574,9 @@ impl Car {
                     h: st.h,
                     layers: layer_factors,
                 });
+                if fresh {
+                    latest = Some(blocks);
+                }
             }
             let mut dq = -r;
             let factor = self.factor.as_ref().ok_or(CarStepError::Singular)?;
@@ -598,6 +636,7 @@ impl Car {
                     contact_input,
                     contact_lag: prev_n,
                     layer: lay1,
+                    jacobian: latest.or(s0.jacobian),
                 };
                 return Ok(iter + 1);
             }

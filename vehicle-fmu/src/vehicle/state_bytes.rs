@@ -4,15 +4,16 @@
 //! from the stored relative states and lagged normal forces, which reproduces them bit for bit
 //! (the contact evaluation is a deterministic function of those inputs).
 
-use super::car::CarState;
+use super::car::{CarState, ContactJacobian};
 use super::track::{TrackInput, TrackKinematics};
 use super::{Train, TrainState, VehicleError};
 use crate::contact::{WheelsetForces, WheelsetRelativeState};
 use crate::multibody::layout::WHEELSETS;
 use crate::multibody::{CarVector, ANTI_YAW_PER_CAR, CAR_DOFS};
+use nalgebra::SMatrix;
 
-/// "VIADVTS2": identifies the format (and its version).
-const MAGIC: u64 = 0x5649_4144_5654_5332;
+/// "VIADVTS3": identifies the format (and its version).
+const MAGIC: u64 = 0x5649_4144_5654_5333;
 
 use fmi2_slave::bytes::{put_f64 as put, put_u64};
 
@@ -96,6 +97,17 @@ impl TrainState {
                     put(out, *x);
                 }
             }
+            match &c.jacobian {
+                None => put_u64(out, 0),
+                Some(blocks) => {
+                    put_u64(out, 1);
+                    for b in blocks {
+                        for x in b.forces.iter().chain(b.on_track.iter()) {
+                            put(out, *x);
+                        }
+                    }
+                }
+            }
         }
         for i in &self.inputs {
             put_kin(out, &i.value);
@@ -171,6 +183,26 @@ impl Train {
                     *x = r.f64()?;
                 }
             }
+            st.jacobian = match r.u64()? {
+                0 => None,
+                1 => {
+                    let mut blocks = [ContactJacobian {
+                        forces: SMatrix::zeros(),
+                        on_track: SMatrix::zeros(),
+                    }; WHEELSETS];
+                    for b in blocks.iter_mut() {
+                        for x in b.forces.iter_mut().chain(b.on_track.iter_mut()) {
+                            *x = r.f64()?;
+                        }
+                    }
+                    Some(blocks)
+                }
+                flag => {
+                    return Err(VehicleError::State {
+                        reason: format!("car {}: contact Jacobian flag {flag}, not 0 or 1", c + 1),
+                    })
+                }
+            };
             let contact = self.contact_model(c);
             for w in 0..WHEELSETS {
                 if let Some(f) = self.known_contact(c, w, &st) {

@@ -416,6 +416,7 @@ impl Car {
             contact_input,
             contact_lag: e.lags,
             layer: self.state.layer,
+            jacobian: None,
         };
         self.invalidate_jacobian();
         Ok(())
