@@ -374,6 +374,9 @@ impl Car {
         }
     }
 
+    // Products with the model's matrices and vectors by reference: by value, each copies its
+    // 31×31 matrix or 31-vector first (measured: a quarter of the vehicle's memcpy traffic).
+    #[allow(clippy::op_ref)]
     fn step_from(
         &mut self,
         contact: &WheelsetContact,
@@ -401,7 +404,6 @@ impl Car {
             k_eff: 0.0,
             u_free: 0.0,
         }; ANTI_YAW_PER_CAR];
-        // By reference: a by-value product would copy the 31×31 matrix (nalgebra's Mul for &Matrix).
         let mut f_int0 = &m.damping * s0.v + &m.stiffness * s0.q - m.gravity - s0.contact_force;
         for (j, ay) in m.anti_yaw.iter().enumerate() {
             let u0 = ay.elongation.dot(&s0.q);
