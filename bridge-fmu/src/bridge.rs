@@ -221,6 +221,8 @@ impl DofValues for FullDofs<'_> {
 pub struct SolverState {
     /// Time, s.
     pub time: f64,
+    /// The step the full FE integrator's K* is factorised for, s (0 for modal and rigid).
+    pub factorised_step: f64,
     pub displacement: Vec<f64>,
     pub velocity: Vec<f64>,
     pub acceleration: Vec<f64>,
@@ -409,6 +411,7 @@ impl BridgeSolver {
     /// Copy the state into `out` (reuses its buffers).
     pub fn save_state(&self, out: &mut SolverState) {
         out.time = self.time;
+        out.factorised_step = self.factorised_step();
         let (u, v, a): (&[f64], &[f64], &[f64]) = match &self.structure {
             Structure::Rigid => (&[], &[], &[]),
             Structure::Full(h) => (&h.u, &h.v, &h.a),
@@ -422,6 +425,24 @@ impl BridgeSolver {
             dst.clear();
             dst.extend_from_slice(src);
         }
+    }
+
+    /// The step the full FE integrator's K* is factorised for, s (0 for modal and rigid): steps
+    /// within rounding of it are taken with it (`HhtIntegrator::set_step_size`), so it is part of
+    /// the state.
+    pub fn factorised_step(&self) -> f64 {
+        match &self.structure {
+            Structure::Full(h) => h.step_size(),
+            _ => 0.0,
+        }
+    }
+
+    /// Restore the factorised step of a saved state (no-op for modal and rigid, or for 0).
+    pub fn restore_factorised_step(&mut self, h: f64) -> Result<(), BridgeError> {
+        if let (Structure::Full(hht), true) = (&mut self.structure, h != 0.0) {
+            hht.restore_step_size(h)?;
+        }
+        Ok(())
     }
 
     /// A fresh snapshot.
@@ -452,6 +473,7 @@ impl BridgeSolver {
                 m.qdd.copy_from_slice(&s.acceleration);
             }
         }
+        self.restore_factorised_step(s.factorised_step)?;
         self.time = s.time;
         Ok(())
     }

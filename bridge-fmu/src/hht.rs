@@ -194,16 +194,34 @@ impl HhtIntegrator {
             return Err(HhtError::Step(h));
         }
         if (h - self.h).abs() > SAME_STEP * self.h {
-            let s = self.params.coefficients(h);
-            let al = self.params.alpha;
-            let cm = s.c0 + (1.0 - al) * s.c1 * self.a0r;
-            let ck = (1.0 - al) * (1.0 + s.c1 * self.a1r);
-            for ((e, k), m) in self.keff.iter_mut().zip(&self.k).zip(&self.m) {
-                *e = cm * m + ck * k;
-            }
-            self.chol.refactor(&self.keff)?;
-            self.h = h;
+            self.refactor_to(h)?;
         }
+        Ok(())
+    }
+
+    /// Make `h` the factorised step exactly (refactorising unless it already is, bit for bit):
+    /// restoring a saved state restores the step its K* was factorised for, so that the steps
+    /// after a restore, within rounding of it, are taken exactly as they were the first time.
+    pub fn restore_step_size(&mut self, h: f64) -> Result<(), HhtError> {
+        if !(h.is_finite() && h > 0.0) {
+            return Err(HhtError::Step(h));
+        }
+        if h.to_bits() != self.h.to_bits() {
+            self.refactor_to(h)?;
+        }
+        Ok(())
+    }
+
+    fn refactor_to(&mut self, h: f64) -> Result<(), HhtError> {
+        let s = self.params.coefficients(h);
+        let al = self.params.alpha;
+        let cm = s.c0 + (1.0 - al) * s.c1 * self.a0r;
+        let ck = (1.0 - al) * (1.0 + s.c1 * self.a1r);
+        for ((e, k), m) in self.keff.iter_mut().zip(&self.k).zip(&self.m) {
+            *e = cm * m + ck * k;
+        }
+        self.chol.refactor(&self.keff)?;
+        self.h = h;
         Ok(())
     }
 
@@ -390,6 +408,22 @@ mod tests {
             changed.u,
             fresh.u
         );
+
+        // A state restored into an integrator factorised for a step one ulp away: with the saved
+        // factorised step restored too, it goes on with the original's bits.
+        let h_ulp = f64::from_bits(h.to_bits() + 1);
+        let mut other = build(h_ulp);
+        other.u.clone_from(&exact.u);
+        other.v.clone_from(&exact.v);
+        other.a.clone_from(&exact.a);
+        other.restore_step_size(exact.step_size()).unwrap();
+        for _ in 0..50 {
+            exact.set_step_size(h_ulp).unwrap();
+            exact.step(&f0, &f1);
+            other.set_step_size(h_ulp).unwrap();
+            other.step(&f0, &f1);
+        }
+        assert!(exact.u == other.u && exact.v == other.v && exact.a == other.a);
     }
 
     /// Rayleigh damping from two frequencies gives exactly ζ at both of them.

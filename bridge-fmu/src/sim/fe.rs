@@ -19,7 +19,7 @@ use crate::fmu::interface::Interface;
 use crate::irregularity::{IrregularitySettings, TrackIrregularity};
 
 /// Tag at the start of a serialised state (guards against foreign bytes).
-const STATE_MAGIC: u32 = 0x4252_4647; // "BRFG"
+const STATE_MAGIC: u32 = 0x4252_4648; // "BRFH"
 
 /// Bridge structure + irregularities, stepping with the FMU's communication step.
 pub struct FeBridge {
@@ -256,6 +256,7 @@ impl BridgeSim for FeBridge {
         put_u32(out, STATE_MAGIC);
         put_f64(out, time);
         put_f64(out, self.h_prev);
+        put_f64(out, self.solver.factorised_step());
         put_f64s(out, &self.x_prev);
         put_f64s(out, &self.speed);
         for w in &self.end {
@@ -278,6 +279,10 @@ impl BridgeSim for FeBridge {
         let n = self.solver.size();
         let time = r.f64()?;
         let h_prev = r.f64()?;
+        let factorised_step = r.f64()?;
+        if !(factorised_step.is_finite() && factorised_step >= 0.0) {
+            return Err(bad(&format!("factorised step {factorised_step} s")));
+        }
         read_into(&mut r, &mut self.x_prev, "previous positions")?;
         read_into(&mut r, &mut self.speed, "speeds")?;
         for w in self.end.iter_mut() {
@@ -299,6 +304,7 @@ impl BridgeSim for FeBridge {
         self.h_prev = h_prev;
         self.solver
             .restore_slices(time, u, v, a)
+            .and_then(|()| self.solver.restore_factorised_step(factorised_step))
             .map_err(|e| SimError::State(format!("bridge FMU state: {e}")))
     }
 }
