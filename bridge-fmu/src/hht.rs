@@ -152,7 +152,8 @@ impl HhtIntegrator {
             return Err(HhtError::Step(h));
         }
         let n = pattern.n;
-        let keff = effective(&params, h, rayleigh, k, m);
+        let mut keff = vec![0.0; k.len()];
+        effective_into(&params, h, rayleigh, k, m, &mut keff);
         let chol = SparseCholesky::new(pattern, &keff)?;
         Ok(Self {
             pattern: pattern.clone(),
@@ -213,13 +214,8 @@ impl HhtIntegrator {
     }
 
     fn refactor_to(&mut self, h: f64) -> Result<(), HhtError> {
-        let s = self.params.coefficients(h);
-        let al = self.params.alpha;
-        let cm = s.c0 + (1.0 - al) * s.c1 * self.a0r;
-        let ck = (1.0 - al) * (1.0 + s.c1 * self.a1r);
-        for ((e, k), m) in self.keff.iter_mut().zip(&self.k).zip(&self.m) {
-            *e = cm * m + ck * k;
-        }
+        let rayleigh = (self.a0r, self.a1r);
+        effective_into(&self.params, h, rayleigh, &self.k, &self.m, &mut self.keff);
         self.chol.refactor(&self.keff)?;
         self.h = h;
         Ok(())
@@ -285,12 +281,22 @@ impl HhtIntegrator {
     }
 }
 
-fn effective(p: &HhtParams, h: f64, (a0r, a1r): (f64, f64), k: &[f64], m: &[f64]) -> Vec<f64> {
+/// K* = c_m M + c_k K on the shared pattern, into `out` (one entry per pattern position).
+fn effective_into(
+    p: &HhtParams,
+    h: f64,
+    (a0r, a1r): (f64, f64),
+    k: &[f64],
+    m: &[f64],
+    out: &mut [f64],
+) {
     let s = p.coefficients(h);
     let al = p.alpha;
     let cm = s.c0 + (1.0 - al) * s.c1 * a0r;
     let ck = (1.0 - al) * (1.0 + s.c1 * a1r);
-    k.iter().zip(m).map(|(k, m)| cm * m + ck * k).collect()
+    for ((e, k), m) in out.iter_mut().zip(k).zip(m) {
+        *e = cm * m + ck * k;
+    }
 }
 
 #[cfg(test)]

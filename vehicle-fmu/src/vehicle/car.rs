@@ -2,7 +2,7 @@
 //! the wheel–rail contact forces (paper eq. 1–2). Cars are independent (paper A3), so each car is
 //! a small dense system (31 DOFs) solved on its own with stack-allocated nalgebra matrices.
 
-use super::condensed::CarLu;
+use super::condensed::{wheelset_bodies, CarLu};
 use super::track::{TrackInput, TrackKinematics};
 use super::track_layer::{LayerMatrix, LayerState, LayerVector, TrackLayer};
 use crate::contact::{ContactError, WheelsetContact, WheelsetForces, WheelsetRelativeState};
@@ -139,6 +139,8 @@ struct StepMatrices {
     dv_dq: f64,
     car: CarMatrix,
     layer: LayerMatrix,
+    /// The body each wheelset is tied to in `car` (`condensed::wheelset_bodies`).
+    bodies: Option<[usize; WHEELSETS]>,
 }
 
 impl StepMatrices {
@@ -515,6 +517,7 @@ impl Car {
                         alpha,
                         da_dq: st.da_dq,
                         dv_dq: st.dv_dq,
+                        bodies: wheelset_bodies(&car),
                         car,
                         layer,
                     });
@@ -572,7 +575,7 @@ impl Car {
                     }
                 }
                 self.factor = Some(Factor {
-                    lu: CarLu::new(&j).ok_or(CarStepError::Singular)?,
+                    lu: CarLu::new(&j, fixed.bodies).ok_or(CarStepError::Singular)?,
                     h: st.h,
                     layers: layer_factors,
                 });

@@ -47,9 +47,11 @@ pub struct Condensed {
 }
 
 impl CarLu {
-    /// Factorises `j`; `None` if it is singular.
-    pub fn new(j: &CarMatrix) -> Option<Self> {
-        let Some(body) = wheelset_bodies(j) else {
+    /// Factorises `j`, whose structure `bodies` is [`wheelset_bodies`] of it (or of any matrix with
+    /// the same off-diagonal blocks: the contact and the track layer add only to each wheelset's
+    /// own block, so the car's fixed matrix gives it once per step length); `None` if singular.
+    pub fn new(j: &CarMatrix, bodies: Option<[usize; WHEELSETS]>) -> Option<Self> {
+        let Some(body) = bodies else {
             let lu = LU::new(*j);
             return lu.is_invertible().then_some(CarLu::Dense(lu));
         };
@@ -123,7 +125,7 @@ impl Condensed {
 
 /// The one body each wheelset is tied to, or `None` if some wheelset is tied to another wheelset
 /// or to more than one body.
-fn wheelset_bodies(j: &CarMatrix) -> Option<[usize; WHEELSETS]> {
+pub fn wheelset_bodies(j: &CarMatrix) -> Option<[usize; WHEELSETS]> {
     let nonzero = |r: usize, c: usize, rows: usize, cols: usize| {
         (r..r + rows).any(|i| (c..c + cols).any(|k| j[(i, k)] != 0.0))
     };
@@ -196,7 +198,7 @@ mod tests {
     fn condensed_solve_matches_the_dense_lu() {
         for seed in 1..20 {
             let j = structured(seed);
-            let lu = CarLu::new(&j).expect("invertible");
+            let lu = CarLu::new(&j, wheelset_bodies(&j)).expect("invertible");
             assert!(matches!(lu, CarLu::Condensed(_)));
             let b = CarVector::from_fn(|i, _| (i as f64 * 0.37).sin());
             let mut x = b;
@@ -209,28 +211,19 @@ mod tests {
         }
     }
 
+    /// A wheelset tied to another wheelset, or to two bodies, takes the dense LU.
     #[test]
-    fn coupled_wheelsets_fall_back_to_the_dense_lu() {
-        let mut j = structured(3);
-        j[(wheelset(0), wheelset(2) + 1)] = 0.3;
-        let lu = CarLu::new(&j).expect("invertible");
-        assert!(matches!(lu, CarLu::Dense(_)));
-        let b = CarVector::from_fn(|i, _| 1.0 + i as f64);
-        let mut x = b;
-        assert!(lu.solve_mut(&mut x));
-        assert!((j * x - b).amax() < 1e-12);
-    }
-
-    #[test]
-    fn a_wheelset_tied_to_two_bodies_falls_back_to_the_dense_lu() {
-        let mut j = structured(4);
-        j[(wheelset(3), 0)] = 0.2;
-        let lu = CarLu::new(&j).expect("invertible");
-        assert!(matches!(lu, CarLu::Dense(_)));
-        let b = CarVector::from_fn(|i, _| (i as f64).cos());
-        let mut x = b;
-        assert!(lu.solve_mut(&mut x));
-        assert!((j * x - b).amax() < 1e-12);
+    fn other_structures_fall_back_to_the_dense_lu() {
+        for (seed, entry) in [(3, (wheelset(0), wheelset(2) + 1)), (4, (wheelset(3), 0))] {
+            let mut j = structured(seed);
+            j[entry] = 0.3;
+            let lu = CarLu::new(&j, wheelset_bodies(&j)).expect("invertible");
+            assert!(matches!(lu, CarLu::Dense(_)), "entry {entry:?}");
+            let b = CarVector::from_fn(|i, _| (i as f64).cos());
+            let mut x = b;
+            assert!(lu.solve_mut(&mut x));
+            assert!((j * x - b).amax() < 1e-12);
+        }
     }
 
     #[test]
@@ -239,11 +232,11 @@ mod tests {
         for c in 0..CAR_DOFS {
             j[(wheelset(1) + 2, c)] = 0.0;
         }
-        assert!(CarLu::new(&j).is_none());
+        assert!(CarLu::new(&j, wheelset_bodies(&j)).is_none());
         let mut k = structured(6);
         for c in 0..CAR_DOFS {
             k[(1, c)] = 0.0;
         }
-        assert!(CarLu::new(&k).is_none());
+        assert!(CarLu::new(&k, wheelset_bodies(&k)).is_none());
     }
 }

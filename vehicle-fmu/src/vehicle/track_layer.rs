@@ -193,22 +193,31 @@ mod tests {
         }
     }
 
+    fn base(y: f64, z: f64, rx: f64) -> TrackKinematics {
+        TrackKinematics {
+            y,
+            z,
+            rx,
+            ..TrackKinematics::default()
+        }
+    }
+
+    /// A wheelset's load on the track: lateral, vertical (downward) and roll, N and N·m.
+    fn wheel_load() -> TrackLoad {
+        TrackLoad {
+            fy: 2.0e4,
+            fz: -1.6e5,
+            mx: 3.0e3,
+        }
+    }
+
     /// Springs in series: a static load P deflects the rail by P (1/k_p + 1/k_b) relative to the
     /// base, in each direction, and the base then carries exactly P.
     #[test]
     fn static_deflection_is_the_series_compliance_and_the_base_carries_the_load() {
         let layer = TrackLayer::new(&config());
-        let base = TrackKinematics {
-            y: 1e-3,
-            z: -2e-3,
-            rx: 1e-4,
-            ..TrackKinematics::default()
-        };
-        let load = TrackLoad {
-            fy: 2.0e4,
-            fz: -1.6e5,
-            mx: 3.0e3,
-        };
+        let base = base(1e-3, -2e-3, 1e-4);
+        let load = wheel_load();
         let s = layer.static_state(&base, &load);
         let expect = |p: f64, d: usize| p * (1.0 / layer.pad_k[d] + 1.0 / layer.ballast_k[d]);
         assert!((s.u[0] - base.y - expect(load.fy, 0)).abs() < 1e-15);
@@ -229,23 +238,9 @@ mod tests {
     #[test]
     fn base_shift_keeps_pad_and_ballast_deformation() {
         let layer = TrackLayer::new(&config());
-        let from = TrackKinematics {
-            y: 1e-3,
-            z: -2e-3,
-            rx: 1e-4,
-            ..TrackKinematics::default()
-        };
-        let to = TrackKinematics {
-            y: 1.2e-3,
-            z: -2.5e-3,
-            rx: -3e-5,
-            ..TrackKinematics::default()
-        };
-        let load = TrackLoad {
-            fy: 2.0e4,
-            fz: -1.6e5,
-            mx: 3.0e3,
-        };
+        let from = base(1e-3, -2e-3, 1e-4);
+        let to = base(1.2e-3, -2.5e-3, -3e-5);
+        let load = wheel_load();
         let mut s = layer.static_state(&from, &load);
         s.u += TrackLayer::base_shift(&from, &to);
         let f = layer.internal_force(&s.u, &s.v, &to, &load);
