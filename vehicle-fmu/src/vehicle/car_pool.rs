@@ -1,17 +1,17 @@
-//! Worker threads that step runs of cars side by side, started once per train.
+//! Worker threads that step the cars of a train side by side, started once per train.
 //!
 //! The cars of a train couple only through the track inputs, which are fixed over a communication
-//! step (paper A3), so contiguous runs of cars can be stepped at the same time. A thread started
-//! per step would cost more than the step itself on a small machine (measured on 2 virtual cores:
-//! an 8-car step of ≈ 0.7 ms takes ≈ 0.9 ms longer with two freshly spawned threads than on one),
-//! so the workers are started when the train is built, poll and then sleep between steps (see
+//! step (paper A3), so they can be stepped at the same time; each thread takes the next car not
+//! yet stepped. A thread started per step would cost more than the step itself on a small machine
+//! (measured on 2 virtual cores: an 8-car step of ≈ 0.7 ms takes ≈ 0.9 ms longer with two freshly
+//! spawned threads than on one), so the workers are started when the train is built, poll and then sleep between steps (see
 //! `SPIN`) and are joined when the train is dropped — before an FMU's shared library can be
 //! unloaded.
 //!
 //! Every car does the same arithmetic whichever thread runs it, so results do not depend on the
 //! number of threads.
 
-use std::sync::atomic::{AtomicU8, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU8, AtomicUsize, Ordering};
 use std::sync::{Arc, Condvar, Mutex, MutexGuard};
 use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
@@ -21,8 +21,13 @@ use super::VehicleError;
 /// What a run of cars reports: Newton iterations summed over its cars and its first failure.
 pub type RunResult = (usize, Option<VehicleError>);
 
-/// A worker's part of one call: run number `i` of the split. Shared by reference for one call.
-type Part<'a> = dyn Fn(usize) -> RunResult + Sync + 'a;
+/// What a thread reports for its share of one call: Newton iterations summed over the cars it
+/// stepped and its failure with the car's index.
+type PartResult = (usize, Option<(usize, VehicleError)>);
+
+/// A thread's share of one call (the argument is its thread number, 0 for the caller). Shared by
+/// reference for one call.
+type Part<'a> = dyn Fn(usize) -> PartResult + Sync + 'a;
 
 /// How long a worker keeps polling for the next job before it sleeps. Waking a sleeping thread
 /// costs tens of microseconds on a virtual machine (an inter-processor interrupt through the
@@ -33,11 +38,11 @@ type Part<'a> = dyn Fn(usize) -> RunResult + Sync + 'a;
 /// without the yield, 7.4 and 6.3 s with it (6.4 s each with one car thread).
 const SPIN: Duration = Duration::from_millis(2);
 
-/// What a worker is handed for one call of [`CarPool::run`]: its run number and the call's
+/// What a worker is handed for one call of [`CarPool::run`]: its thread number and the call's
 /// part, valid until the worker reports done.
 #[derive(Clone, Copy)]
 struct Assignment {
-    run: usize,
+    thread: usize,
     part: *const Part<'static>,
 }
 
@@ -55,6 +60,13 @@ impl<T> Clone for Items<T> {
 }
 impl<T> Copy for Items<T> {}
 
+impl<T> Items<T> {
+    /// The address of item `i` (a method, so that a closure captures the whole `Items`).
+    fn at(&self, i: usize) -> *mut T {
+        self.0.wrapping_add(i)
+    }
+}
+
 // SAFETY: the runs are disjoint, and `CarPool::run` requires `T: Send`.
 unsafe impl<T: Send> Sync for Items<T> {}
 
@@ -69,7 +81,7 @@ const QUIT: u8 = 3;
 struct Mailbox {
     state: AtomicU8,
     assignment: Mutex<Option<Assignment>>,
-    result: Mutex<Option<RunResult>>,
+    result: Mutex<Option<PartResult>>,
     sleeping: Mutex<bool>,
     wake: Condvar,
 }
@@ -121,7 +133,7 @@ impl Mailbox {
     }
 
     /// The caller's wait for the worker's result: poll, yielding the processor now and then.
-    fn wait_done(&self) -> RunResult {
+    fn wait_done(&self) -> PartResult {
         let mut polls: u32 = 0;
         while self.state.load(Ordering::Acquire) != DONE {
             polls = polls.wrapping_add(1);
@@ -134,12 +146,8 @@ impl Mailbox {
         let result = lock(&self.result).take();
         self.state.store(IDLE, Ordering::Release);
         result.unwrap_or_else(|| {
-            (
-                0,
-                Some(VehicleError::State {
-                    reason: "a car thread reported no result".into(),
-                }),
-            )
+            let reason = "a car thread reported no result".into();
+            (0, Some((usize::MAX, VehicleError::State { reason })))
         })
     }
 }
@@ -193,54 +201,87 @@ impl CarPool {
         self.workers.len() + 1
     }
 
-    /// Step `cars` in contiguous runs, one per thread, with `job`; the iterations are summed and
-    /// the first failure in car order is returned, as if the runs had been stepped in order.
+    /// Step every car with `job`, the cars handed out one at a time to whichever thread is free
+    /// (cars of one train differ in their Newton iterations, so fixed runs leave a thread
+    /// waiting); the iterations are summed and the first failure in car order is returned, as if
+    /// the cars had been stepped in order.
     pub fn run<T: Send>(
         &self,
         cars: &mut [T],
-        job: &(dyn Fn(&mut [T]) -> RunResult + Sync),
+        job: &(dyn Fn(&mut T) -> RunResult + Sync),
     ) -> RunResult {
-        let threads = self.threads().min(cars.len().max(1));
+        let len = cars.len();
+        let threads = self.threads().min(len.max(1));
         if threads == 1 {
-            return job(cars);
+            let mut total = 0;
+            for car in cars.iter_mut() {
+                let (it, err) = job(car);
+                total += it;
+                if err.is_some() {
+                    return (total, err);
+                }
+            }
+            return (total, None);
         }
-        let (len, per) = (cars.len(), cars.len().div_ceil(threads));
-        let runs = len.div_ceil(per);
         let items = Items(cars.as_mut_ptr());
-        let part = move |i: usize| -> RunResult {
-            let start = i * per;
-            let items = items;
-            // SAFETY: run i covers [i·per, min((i+1)·per, len)), inside `cars`, which this call
-            // borrows mutably; every run number is given to exactly one thread.
-            let run =
-                unsafe { std::slice::from_raw_parts_mut(items.0.add(start), per.min(len - start)) };
-            job(run)
+        let next = AtomicUsize::new(0);
+        // Set at the first failure: the remaining cars are not stepped (the step is rolled back).
+        let failed = AtomicBool::new(false);
+        let part = |_thread: usize| -> PartResult {
+            let mut done = (0, None);
+            while !failed.load(Ordering::Relaxed) {
+                let i = next.fetch_add(1, Ordering::Relaxed);
+                if i >= len {
+                    break;
+                }
+                // SAFETY: `i < len` indexes `cars`, which this call borrows mutably, and every
+                // index is handed out exactly once by the counter.
+                let car = unsafe { &mut *items.at(i) };
+                let (it, err) = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| job(car)))
+                    .unwrap_or_else(|_| panicked());
+                done.0 += it;
+                if let Some(e) = err {
+                    failed.store(true, Ordering::Relaxed);
+                    done.1 = Some((i, e));
+                    break;
+                }
+            }
+            done
         };
         let part: &Part<'_> = &part;
         // SAFETY: the lifetime is erased only for the handover; every worker given this pointer
         // has reported done before this function returns (below), so `part` outlives its use.
         let part_ptr: *const Part<'static> =
             unsafe { std::mem::transmute(part as *const Part<'_>) };
-        let helpers = &self.workers[..runs - 1];
+        let helpers = &self.workers[..threads - 1];
         for (i, worker) in helpers.iter().enumerate() {
             *lock(&worker.mailbox.assignment) = Some(Assignment {
-                run: i + 1,
+                thread: i + 1,
                 part: part_ptr,
             });
             worker.mailbox.post(ASSIGNED);
         }
-        // The workers hold borrows of `cars` and `job` until they report, so the caller's own run
+        // The workers hold borrows of `cars` and `job` until they report, so the caller's own part
         // must not unwind past them: its panic becomes an error after they have finished.
         let mut total = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| part(0)))
-            .unwrap_or_else(|_| panicked());
+            .unwrap_or_else(|_| panicked_part());
         for worker in helpers {
-            let result = worker.mailbox.wait_done();
-            total.0 += result.0;
-            if total.1.is_none() {
-                total.1 = result.1;
-            }
+            let (it, err) = worker.mailbox.wait_done();
+            total.0 += it;
+            total.1 = first_in_order(total.1, err);
         }
-        total
+        (total.0, total.1.map(|(_, e)| e))
+    }
+}
+
+/// Of two failures, the one of the earlier car.
+fn first_in_order(
+    a: Option<(usize, VehicleError)>,
+    b: Option<(usize, VehicleError)>,
+) -> Option<(usize, VehicleError)> {
+    match (a, b) {
+        (Some(a), Some(b)) => Some(if b.0 < a.0 { b } else { a }),
+        (a, b) => a.or(b),
     }
 }
 
@@ -264,14 +305,16 @@ impl Clone for CarPool {
     }
 }
 
-/// The report of a run whose step panicked.
+/// The report of a car whose step panicked.
 fn panicked() -> RunResult {
-    (
-        0,
-        Some(VehicleError::State {
-            reason: "a car's step panicked on its thread".into(),
-        }),
-    )
+    let reason = "a car's step panicked on its thread".into();
+    (0, Some(VehicleError::State { reason }))
+}
+
+/// The report of a thread whose share panicked outside a car's step (after every car's).
+fn panicked_part() -> PartResult {
+    let reason = "a car thread panicked".into();
+    (0, Some((usize::MAX, VehicleError::State { reason })))
 }
 
 /// A worker's loop: wait for an assignment, run it, report, until told to quit.
@@ -282,15 +325,13 @@ fn serve(mailbox: &Mailbox) {
             // SAFETY: see `Assignment`: the part and what it borrows outlive the waiting
             // `CarPool::run`, and its run number is this worker's alone.
             Some(a) => std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| unsafe {
-                (*a.part)(a.run)
+                (*a.part)(a.thread)
             }))
-            .unwrap_or_else(|_| panicked()),
-            None => (
-                0,
-                Some(VehicleError::State {
-                    reason: "a car thread was woken without a run of cars".into(),
-                }),
-            ),
+            .unwrap_or_else(|_| panicked_part()),
+            None => {
+                let reason = "a car thread was woken without cars to step".into();
+                (0, Some((usize::MAX, VehicleError::State { reason })))
+            }
         };
         *lock(&mailbox.result) = Some(result);
         mailbox.state.store(DONE, Ordering::Release);
@@ -301,17 +342,15 @@ fn serve(mailbox: &Mailbox) {
 mod tests {
     use super::*;
 
-    /// Doubles every item and counts it; fails at the first item equal to `bad`.
-    fn job(bad: u32) -> impl Fn(&mut [u32]) -> RunResult + Sync {
-        move |run: &mut [u32]| {
-            for (n, x) in run.iter_mut().enumerate() {
-                if *x == bad {
-                    let reason = format!("item {bad}");
-                    return (n, Some(VehicleError::State { reason }));
-                }
-                *x *= 2;
+    /// Doubles an item and counts it; fails at an item equal to `bad`.
+    fn job(bad: u32) -> impl Fn(&mut u32) -> RunResult + Sync {
+        move |x: &mut u32| {
+            if *x == bad {
+                let reason = format!("item {bad}");
+                return (0, Some(VehicleError::State { reason }));
             }
-            (run.len(), None)
+            *x *= 2;
+            (1, None)
         }
     }
 
@@ -336,35 +375,38 @@ mod tests {
 
     #[test]
     fn the_first_failure_in_item_order_is_reported() {
-        let pool = CarPool::new(3);
-        // Items 1..=9 in runs [1,2,3] [4,5,6] [7,8,9]: failures in the second and third runs.
-        let mut items: Vec<u32> = (1..=9).collect();
-        let fail_5_and_8 = |run: &mut [u32]| -> RunResult {
-            match run.iter().find(|&&x| x == 5 || x == 8) {
-                Some(&x) => (
-                    0,
-                    Some(VehicleError::State {
-                        reason: format!("item {x}"),
-                    }),
-                ),
-                None => (run.len(), None),
-            }
-        };
-        let (_, err) = pool.run(&mut items, &fail_5_and_8);
-        assert!(matches!(err, Some(VehicleError::State { reason }) if reason == "item 5"));
+        for threads in [1, 2, 3] {
+            let pool = CarPool::new(threads);
+            // Items 5 and 8 fail; a slow item 4 lets another thread reach item 8 first.
+            let mut items: Vec<u32> = (1..=9).collect();
+            let fail_5_and_8 = |x: &mut u32| -> RunResult {
+                if *x == 4 {
+                    std::thread::sleep(Duration::from_millis(20));
+                }
+                if *x == 5 || *x == 8 {
+                    let reason = format!("item {x}");
+                    return (0, Some(VehicleError::State { reason }));
+                }
+                (1, None)
+            };
+            let (_, err) = pool.run(&mut items, &fail_5_and_8);
+            assert!(
+                matches!(&err, Some(VehicleError::State { reason }) if reason == "item 5"),
+                "{threads} threads: {err:?}"
+            );
+        }
     }
 
     #[test]
-    fn a_panicking_run_becomes_an_error_and_the_pool_stays_usable() {
+    fn a_panicking_item_becomes_an_error_and_the_pool_stays_usable() {
         let pool = CarPool::new(2);
         for panicking in [1_u32, 8] {
-            // Item 1 is in the caller's run, item 8 in the worker's.
             let mut items: Vec<u32> = (1..=8).collect();
-            let boom = move |run: &mut [u32]| -> RunResult {
-                if run.contains(&panicking) {
+            let boom = move |x: &mut u32| -> RunResult {
+                if *x == panicking {
                     panic!("a car step that panics");
                 }
-                (run.len(), None)
+                (1, None)
             };
             let (_, err) = pool.run(&mut items, &boom);
             assert!(

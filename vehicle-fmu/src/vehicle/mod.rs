@@ -398,23 +398,21 @@ impl Train {
             *b = car.state;
         }
         self.backup_valid = true;
-        // The cars couple only through the track inputs, which are fixed over the step, so runs
-        // of cars are stepped side by side (`car_pool`); the first failure in car order is
-        // reported, as when stepping them one after the other.
+        // The cars couple only through the track inputs, which are fixed over the step, so they
+        // are stepped side by side (`car_pool`); the first failure in car order is reported, as
+        // when stepping them one after the other.
         let contacts = &self.contacts;
         let inputs = &self.inputs;
         let newton = &self.settings.newton;
-        let run = |cars: &mut [Car]| -> car_pool::RunResult {
+        let run = |car: &mut Car| -> car_pool::RunResult {
             let mut iterations = 0;
-            for car in cars.iter_mut() {
-                let contact = &contacts[car.contact_model];
-                let inputs = &inputs[car.first_wheelset..car.first_wheelset + WHEELSETS];
-                for i in 0..n {
-                    let t0 = t + h * (i as f64) / (n as f64);
-                    match car.step(contact, inputs, t0, &st, newton) {
-                        Ok(it) => iterations += it,
-                        Err(e) => return (iterations, Some(map_error(e, car, t0 + st.h))),
-                    }
+            let contact = &contacts[car.contact_model];
+            let inputs = &inputs[car.first_wheelset..car.first_wheelset + WHEELSETS];
+            for i in 0..n {
+                let t0 = t + h * (i as f64) / (n as f64);
+                match car.step(contact, inputs, t0, &st, newton) {
+                    Ok(it) => iterations += it,
+                    Err(e) => return (iterations, Some(map_error(e, car, t0 + st.h))),
                 }
             }
             (iterations, None)
