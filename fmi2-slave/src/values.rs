@@ -5,13 +5,34 @@ use crate::ModelInfo;
 
 /// Values of every variable (one slot per vr in each typed array; only the slot of the variable's own
 /// type is meaningful). Input derivatives (order 1) live next to the Real values.
-#[derive(Debug, PartialEq, Default)]
+#[derive(Debug, Default)]
 pub struct Values {
     pub(crate) real: Vec<f64>,
     pub(crate) real_der: Vec<f64>,
     pub(crate) integer: Vec<i32>,
     pub(crate) boolean: Vec<bool>,
     pub(crate) string: Vec<String>,
+    /// Identifies the contents of `string`: a new number from [`new_version`] whenever they are
+    /// made or changed, copied with them. Equal numbers mean equal strings, so a rollback, which
+    /// copies the table at every pass but almost never sees a string change, skips them.
+    string_version: u64,
+}
+
+/// A number no table's strings have had before (0 is the empty table's).
+fn new_version() -> u64 {
+    static NEXT: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
+    NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed)
+}
+
+impl PartialEq for Values {
+    /// Equal values, whatever their strings' version numbers.
+    fn eq(&self, other: &Self) -> bool {
+        self.real == other.real
+            && self.real_der == other.real_der
+            && self.integer == other.integer
+            && self.boolean == other.boolean
+            && self.string == other.string
+    }
 }
 
 impl Clone for Values {
@@ -22,6 +43,7 @@ impl Clone for Values {
             integer: self.integer.clone(),
             boolean: self.boolean.clone(),
             string: self.string.clone(),
+            string_version: self.string_version,
         }
     }
 
@@ -31,7 +53,10 @@ impl Clone for Values {
         self.real_der.clone_from(&other.real_der);
         self.integer.clone_from(&other.integer);
         self.boolean.clone_from(&other.boolean);
-        self.string.clone_from(&other.string);
+        if self.string_version != other.string_version {
+            self.string.clone_from(&other.string);
+            self.string_version = other.string_version;
+        }
     }
 }
 
@@ -45,6 +70,7 @@ impl Values {
             integer: vec![0; n],
             boolean: vec![false; n],
             string: vec![String::new(); n],
+            string_version: new_version(),
         };
         for (i, var) in info.variables.iter().enumerate() {
             match &var.start {
@@ -117,6 +143,7 @@ impl Values {
 
     pub fn set_string(&mut self, vr: u32, value: &str) {
         value.clone_into(&mut self.string[vr as usize]);
+        self.string_version = new_version();
     }
 
     /// The Real values of `vrs` into `value` and their input derivatives into `slope` (a block of
@@ -172,6 +199,7 @@ impl Values {
             integer: Vec::with_capacity(n),
             boolean: Vec::with_capacity(n),
             string: Vec::with_capacity(n),
+            string_version: new_version(),
         };
         for _ in 0..n {
             v.real.push(r.f64()?);
@@ -189,5 +217,41 @@ impl Values {
             v.string.push(r.string()?);
         }
         Ok(v)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Variable;
+
+    fn table() -> Values {
+        let mut info = ModelInfo::new("t", "strings and reals");
+        info.add(Variable::parameter_string("file", "a.json", ""));
+        info.add(Variable::parameter_real("x", 1.0, "m", ""));
+        Values::from_info(&info)
+    }
+
+    /// A rollback copies the table into a snapshot and back: the strings must follow every
+    /// change, also when the copy skips them because they did not change.
+    #[test]
+    fn copies_carry_the_strings_they_were_taken_with() {
+        let mut live = table();
+        let mut snap = Values::default();
+        snap.clone_from(&live);
+        assert_eq!(snap, live);
+        live.set_string(0, "b.json");
+        live.set_real(1, 2.0);
+        assert_eq!(snap.string(0), "a.json");
+        live.clone_from(&snap);
+        assert_eq!((live.string(0), live.real(1)), ("a.json", 1.0));
+        live.set_string(0, "c.json");
+        snap.clone_from(&live);
+        assert_eq!(snap.string(0), "c.json");
+        // Two tables built apart from the same start values compare equal and copy correctly.
+        let mut other = table();
+        other.clone_from(&live);
+        assert_eq!(other.string(0), "c.json");
+        assert_eq!(other, live);
     }
 }

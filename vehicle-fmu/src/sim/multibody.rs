@@ -140,7 +140,7 @@ impl VehicleSim for MultibodySim {
     fn save_state(&self, out: &mut Vec<u8>) {
         if let Some(train) = &self.train {
             put_f64(out, train.settings.start_time);
-            train.save_state().write_bytes(out);
+            train.write_state_bytes(out);
         }
     }
 

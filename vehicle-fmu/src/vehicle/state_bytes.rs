@@ -9,31 +9,21 @@ use super::track::{TrackInput, TrackKinematics};
 use super::{Train, TrainState, VehicleError};
 use crate::contact::{WheelsetForces, WheelsetRelativeState};
 use crate::multibody::layout::WHEELSETS;
-use crate::multibody::{CarVector, ANTI_YAW_PER_CAR, CAR_DOFS};
 use nalgebra::SMatrix;
 
 /// "VIADVTS3": identifies the format (and its version).
 const MAGIC: u64 = 0x5649_4144_5654_5333;
 
-use fmi2_slave::bytes::{put_f64 as put, put_u64};
+use fmi2_slave::bytes::{put_f64 as put, put_f64_slice as put_all, put_u64};
 
-fn put_vec(out: &mut Vec<u8>, v: &CarVector) {
-    for x in v.iter() {
-        put(out, *x);
-    }
-}
-
-fn put_kin(out: &mut Vec<u8>, k: &TrackKinematics) {
-    for x in k.to_array() {
-        put(out, x);
-    }
-}
-
-fn bits(s: &WheelsetRelativeState) -> [u64; 8] {
+fn relative_array(s: &WheelsetRelativeState) -> [f64; 8] {
     [
         s.dy, s.dz, s.drx, s.drz, s.dy_dot, s.dz_dot, s.drx_dot, s.drz_dot,
     ]
-    .map(f64::to_bits)
+}
+
+fn bits(s: &WheelsetRelativeState) -> [u64; 8] {
+    relative_array(s).map(f64::to_bits)
 }
 
 /// The project's state reader (`fmi2_slave::bytes`), its errors as the train's.
@@ -50,70 +40,77 @@ impl Reader<'_> {
     fn f64(&mut self) -> Result<f64, VehicleError> {
         self.0.f64().map_err(state_error)
     }
-    fn vec(&mut self) -> Result<CarVector, VehicleError> {
-        let mut v = CarVector::zeros();
-        for i in 0..CAR_DOFS {
-            v[i] = self.f64()?;
-        }
-        Ok(v)
+    fn fill(&mut self, out: &mut [f64]) -> Result<(), VehicleError> {
+        self.0.f64_into(out).map_err(state_error)
     }
-    fn kin(&mut self) -> Result<TrackKinematics, VehicleError> {
-        let mut k = [0.0; 7];
-        for x in k.iter_mut() {
-            *x = self.f64()?;
+    fn array<const N: usize>(&mut self) -> Result<[f64; N], VehicleError> {
+        let mut a = [0.0; N];
+        self.fill(&mut a)?;
+        Ok(a)
+    }
+}
+
+/// Append the state of a train at `time` with these cars and track inputs to `out` as bytes.
+fn write_state<'a>(
+    out: &mut Vec<u8>,
+    time: f64,
+    cars: impl ExactSizeIterator<Item = &'a CarState>,
+    inputs: &[TrackInput],
+) {
+    put_u64(out, MAGIC);
+    put_u64(out, cars.len() as u64);
+    put_u64(out, inputs.len() as u64);
+    put(out, time);
+    for c in cars {
+        put_all(out, c.q.as_slice());
+        put_all(out, c.v.as_slice());
+        put_all(out, c.a.as_slice());
+        put_all(out, &c.dashpot);
+        put_all(out, c.contact_force.as_slice());
+        for s in &c.contact_input {
+            put_all(out, &relative_array(s));
         }
-        Ok(TrackKinematics::from_array(k))
+        put_all(out, c.contact_lag.as_flattened());
+        for l in &c.layer {
+            put_all(out, l.u.as_slice());
+            put_all(out, l.v.as_slice());
+            put_all(out, l.a.as_slice());
+        }
+        match &c.jacobian {
+            None => put_u64(out, 0),
+            Some(blocks) => {
+                put_u64(out, 1);
+                for b in blocks {
+                    put_all(out, b.forces.as_slice());
+                    put_all(out, b.on_track.as_slice());
+                }
+            }
+        }
+    }
+    for i in inputs {
+        put_all(out, &i.value.to_array());
+        put_all(out, &i.slope.to_array());
+        put(out, i.t_ref);
     }
 }
 
 impl TrainState {
     /// Append the state to `out` as bytes.
     pub fn write_bytes(&self, out: &mut Vec<u8>) {
-        put_u64(out, MAGIC);
-        put_u64(out, self.cars.len() as u64);
-        put_u64(out, self.inputs.len() as u64);
-        put(out, self.time);
-        for c in &self.cars {
-            put_vec(out, &c.q);
-            put_vec(out, &c.v);
-            put_vec(out, &c.a);
-            for d in c.dashpot {
-                put(out, d);
-            }
-            put_vec(out, &c.contact_force);
-            for s in &c.contact_input {
-                for x in [
-                    s.dy, s.dz, s.drx, s.drz, s.dy_dot, s.dz_dot, s.drx_dot, s.drz_dot,
-                ] {
-                    put(out, x);
-                }
-            }
-            for n in &c.contact_lag {
-                put(out, n[0]);
-                put(out, n[1]);
-            }
-            for l in &c.layer {
-                for x in l.u.iter().chain(l.v.iter()).chain(l.a.iter()) {
-                    put(out, *x);
-                }
-            }
-            match &c.jacobian {
-                None => put_u64(out, 0),
-                Some(blocks) => {
-                    put_u64(out, 1);
-                    for b in blocks {
-                        for x in b.forces.iter().chain(b.on_track.iter()) {
-                            put(out, *x);
-                        }
-                    }
-                }
-            }
-        }
-        for i in &self.inputs {
-            put_kin(out, &i.value);
-            put_kin(out, &i.slope);
-            put(out, i.t_ref);
-        }
+        write_state(out, self.time, self.cars.iter(), &self.inputs);
+    }
+}
+
+impl Train {
+    /// Append the train's state to `out` as [`TrainState::write_bytes`] does, without copying it
+    /// into a [`TrainState`] first.
+    pub fn write_state_bytes(&self, out: &mut Vec<u8>) {
+        write_state(
+            out,
+            self.time,
+            self.cars.iter().map(|c| &c.state),
+            &self.inputs,
+        );
     }
 }
 
@@ -156,32 +153,29 @@ impl Train {
         let mut cars = Vec::with_capacity(n_cars);
         for c in 0..n_cars {
             let mut st = CarState::zero();
-            st.q = r.vec()?;
-            st.v = r.vec()?;
-            st.a = r.vec()?;
-            for d in 0..ANTI_YAW_PER_CAR {
-                st.dashpot[d] = r.f64()?;
-            }
-            st.contact_force = r.vec()?;
+            r.fill(st.q.as_mut_slice())?;
+            r.fill(st.v.as_mut_slice())?;
+            r.fill(st.a.as_mut_slice())?;
+            r.fill(&mut st.dashpot)?;
+            r.fill(st.contact_force.as_mut_slice())?;
             for w in 0..WHEELSETS {
+                let [dy, dz, drx, drz, dy_dot, dz_dot, drx_dot, drz_dot] = r.array()?;
                 st.contact_input[w] = WheelsetRelativeState {
-                    dy: r.f64()?,
-                    dz: r.f64()?,
-                    drx: r.f64()?,
-                    drz: r.f64()?,
-                    dy_dot: r.f64()?,
-                    dz_dot: r.f64()?,
-                    drx_dot: r.f64()?,
-                    drz_dot: r.f64()?,
+                    dy,
+                    dz,
+                    drx,
+                    drz,
+                    dy_dot,
+                    dz_dot,
+                    drx_dot,
+                    drz_dot,
                 };
             }
-            for w in 0..WHEELSETS {
-                st.contact_lag[w] = [r.f64()?, r.f64()?];
-            }
+            r.fill(st.contact_lag.as_flattened_mut())?;
             for l in st.layer.iter_mut() {
-                for x in l.u.iter_mut().chain(l.v.iter_mut()).chain(l.a.iter_mut()) {
-                    *x = r.f64()?;
-                }
+                r.fill(l.u.as_mut_slice())?;
+                r.fill(l.v.as_mut_slice())?;
+                r.fill(l.a.as_mut_slice())?;
             }
             st.jacobian = match r.u64()? {
                 0 => None,
@@ -191,9 +185,8 @@ impl Train {
                         on_track: SMatrix::zeros(),
                     }; WHEELSETS];
                     for b in blocks.iter_mut() {
-                        for x in b.forces.iter_mut().chain(b.on_track.iter_mut()) {
-                            *x = r.f64()?;
-                        }
+                        r.fill(b.forces.as_mut_slice())?;
+                        r.fill(b.on_track.as_mut_slice())?;
                     }
                     Some(blocks)
                 }
@@ -225,8 +218,8 @@ impl Train {
         let mut inputs = Vec::with_capacity(n_inputs);
         for _ in 0..n_inputs {
             inputs.push(TrackInput {
-                value: r.kin()?,
-                slope: r.kin()?,
+                value: TrackKinematics::from_array(r.array()?),
+                slope: TrackKinematics::from_array(r.array()?),
                 t_ref: r.f64()?,
             });
         }
