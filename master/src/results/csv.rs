@@ -4,6 +4,10 @@
 use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::mpsc::{channel, sync_channel, Receiver, SyncSender};
+use std::sync::Arc;
+use std::thread::JoinHandle;
 
 use crate::coupling::StepStats;
 
@@ -24,7 +28,6 @@ fn header_line(columns: &[String]) -> std::io::Result<String> {
 const FLUSH_EVERY: u64 = 200;
 
 struct Csv {
-    path: PathBuf,
     w: BufWriter<File>,
     rows: u64,
     until_flush: u64,
@@ -37,7 +40,6 @@ impl Csv {
         writeln!(w, "{header}")?;
         w.flush()?;
         Ok(Csv {
-            path: path.to_path_buf(),
             w,
             rows: 0,
             until_flush: FLUSH_EVERY,
@@ -67,33 +69,127 @@ impl Csv {
     }
 }
 
+/// What the simulating thread hands the time-series writer's thread.
+enum Job {
+    /// Time and the monitored values of one row.
+    Row(Vec<f64>),
+    /// Write out what is buffered and answer with the first error so far.
+    Flush(SyncSender<std::io::Result<()>>),
+}
+
+/// Rows in flight between the simulating thread and the writer's before `write` waits.
+const ROWS_IN_FLIGHT: usize = 256;
+
 /// `timeseries.csv`: `time` and one column per monitored output (`component.variable`).
+///
+/// The rows are formatted and written on a thread of their own: the shortest round-trip form of
+/// the ≈ 300 numbers of a row costs about as much as a modal-bridge coupling step's own work, and
+/// the simulating thread only copies them. The rows reach the file in the order written, so the
+/// bytes are those of a writer on one thread.
 pub struct TimeSeriesWriter {
-    csv: Csv,
+    path: PathBuf,
+    jobs: Option<SyncSender<Job>>,
+    /// Row buffers the writer has finished with, reused so that a step allocates nothing.
+    spare: Receiver<Vec<f64>>,
+    /// Set by the writer at its first I/O error, which the next `write` then returns.
+    failed: Arc<AtomicBool>,
+    thread: Option<JoinHandle<()>>,
 }
 
 impl TimeSeriesWriter {
     pub fn create(path: &Path, columns: &[String]) -> std::io::Result<Self> {
+        let mut csv = Csv::create(path, &header_line(columns)?)?;
+        let (jobs, inbox) = sync_channel::<Job>(ROWS_IN_FLIGHT);
+        let (give_back, spare) = channel::<Vec<f64>>();
+        let failed = Arc::new(AtomicBool::new(false));
+        let theirs = failed.clone();
+        let thread = std::thread::Builder::new()
+            .name("viaduct-timeseries".into())
+            .spawn(move || {
+                let mut error: Option<std::io::Error> = None;
+                for job in inbox {
+                    match job {
+                        Job::Row(row) => {
+                            if error.is_none() {
+                                for &v in &row {
+                                    csv.push(v);
+                                }
+                                if let Err(e) = csv.finish_row() {
+                                    theirs.store(true, Ordering::Release);
+                                    error = Some(e);
+                                }
+                            }
+                            let _ = give_back.send(row);
+                        }
+                        Job::Flush(answer) => {
+                            let r = match error.take() {
+                                Some(e) => Err(e),
+                                None => csv.w.flush(),
+                            };
+                            if let Err(e) = &r {
+                                theirs.store(true, Ordering::Release);
+                                error = Some(std::io::Error::new(e.kind(), e.to_string()));
+                            }
+                            let _ = answer.send(r);
+                        }
+                    }
+                }
+                let _ = csv.w.flush();
+            })?;
         Ok(TimeSeriesWriter {
-            csv: Csv::create(path, &header_line(columns)?)?,
+            path: path.to_path_buf(),
+            jobs: Some(jobs),
+            spare,
+            failed,
+            thread: Some(thread),
         })
     }
 
-    /// One row: time and the monitored values per participant, flattened in order.
-    pub fn write(&mut self, t: f64, values: &[Vec<f64>]) -> std::io::Result<()> {
-        self.csv.push(t);
-        for v in values.iter().flatten() {
-            self.csv.push(*v);
-        }
-        self.csv.finish_row()
+    fn send(&self, job: Job) -> std::io::Result<()> {
+        let gone = || std::io::Error::other("the time-series writer's thread has stopped");
+        self.jobs
+            .as_ref()
+            .ok_or_else(gone)?
+            .send(job)
+            .map_err(|_| gone())
     }
 
+    /// One row: time and the monitored values per participant, flattened in order. An I/O error
+    /// of an earlier row is returned here.
+    pub fn write(&mut self, t: f64, values: &[Vec<f64>]) -> std::io::Result<()> {
+        if self.failed.load(Ordering::Acquire) {
+            return self.finish();
+        }
+        let mut row = self.spare.try_recv().unwrap_or_default();
+        row.clear();
+        row.push(t);
+        for v in values {
+            row.extend_from_slice(v);
+        }
+        self.send(Job::Row(row))
+    }
+
+    /// Every row written so far is on disk (or its error is returned).
     pub fn finish(&mut self) -> std::io::Result<()> {
-        self.csv.w.flush()
+        let (answer, reply) = sync_channel(1);
+        self.send(Job::Flush(answer))?;
+        reply
+            .recv()
+            .map_err(|_| std::io::Error::other("the time-series writer's thread has stopped"))?
     }
 
     pub fn path(&self) -> &Path {
-        &self.csv.path
+        &self.path
+    }
+}
+
+impl Drop for TimeSeriesWriter {
+    fn drop(&mut self) {
+        // Closing the channel ends the writer's loop after the rows still queued.
+        self.jobs = None;
+        if let Some(t) = self.thread.take() {
+            let _ = t.join();
+        }
     }
 }
 
@@ -192,6 +288,44 @@ mod tests {
             header_line(&odd).unwrap(),
             "time,\"x,y\",\"say \"\"hi\"\"\""
         );
+    }
+
+    /// The writer's thread writes the rows in order, in the shortest round-trip form, and a
+    /// flush puts them all on disk while the writer stays usable.
+    #[test]
+    fn time_series_rows_reach_the_file_in_order_and_round_trip() {
+        let p = std::env::temp_dir().join(format!("viaduct-series-{}.csv", std::process::id()));
+        let names = ["a.x".to_string(), "b.y".into(), "b.z".into()];
+        let mut w = TimeSeriesWriter::create(&p, &names).unwrap();
+        let row = |i: usize| vec![vec![i as f64 * 0.1], vec![1.0 / (i as f64 + 3.0), -1e-300]];
+        for i in 0..1000 {
+            w.write(i as f64 * 1e-3, &row(i)).unwrap();
+            if i == 500 {
+                w.finish().unwrap();
+                let text = std::fs::read_to_string(&p).unwrap();
+                assert_eq!(text.lines().count(), 1 + 501);
+            }
+        }
+        w.finish().unwrap();
+        let text = std::fs::read_to_string(&p).unwrap();
+        let mut lines = text.lines();
+        assert_eq!(lines.next(), Some("time,a.x,b.y,b.z"));
+        for (i, line) in lines.enumerate() {
+            let got: Vec<f64> = line.split(',').map(|x| x.parse().unwrap()).collect();
+            let want: Vec<f64> = std::iter::once(i as f64 * 1e-3)
+                .chain(row(i).concat())
+                .collect();
+            assert_eq!(got.len(), 4);
+            assert!(
+                got.iter()
+                    .zip(&want)
+                    .all(|(a, b)| a.to_bits() == b.to_bits()),
+                "row {i}"
+            );
+        }
+        assert_eq!(text.lines().count(), 1001);
+        drop(w);
+        let _ = std::fs::remove_file(&p);
     }
 
     #[test]

@@ -76,16 +76,6 @@ pub fn write_figures(dir: &Path) -> std::io::Result<Vec<FigureInfo>> {
     let mut table = super::table::CsvTable::open(&path, false)?;
     let names = std::mem::take(&mut table.header);
     let cols: Vec<&str> = names.iter().map(String::as_str).collect();
-    let mut data: Vec<Vec<f64>> = vec![Vec::new(); cols.len()];
-    let mut rec = ::csv::StringRecord::new();
-    while table.next_record(&mut rec)? {
-        for (c, v) in data.iter_mut().zip(rec.iter()) {
-            c.push(v.parse().unwrap_or(f64::NAN));
-        }
-    }
-    if data[0].len() < 2 {
-        return Ok(Vec::new());
-    }
     let pick = |f: &dyn Fn(&str) -> bool| -> Vec<usize> {
         (1..cols.len())
             .filter(|&i| f(cols[i]))
@@ -143,8 +133,24 @@ pub fn write_figures(dir: &Path) -> std::io::Result<Vec<FigureInfo>> {
             cols: (1..cols.len()).take(MAX_SIGNALS).collect(),
         });
     }
-    let mut out = Vec::new();
-    for g in groups {
+    // Only the time and the plotted columns are parsed (a run writes ≈ 300 columns).
+    let mut data: Vec<Vec<f64>> = vec![Vec::new(); cols.len()];
+    let mut wanted: Vec<usize> = std::iter::once(0)
+        .chain(groups.iter().flat_map(|g| g.cols.iter().copied()))
+        .collect();
+    wanted.sort_unstable();
+    wanted.dedup();
+    let mut rec = ::csv::StringRecord::new();
+    while table.next_record(&mut rec)? {
+        for &i in &wanted {
+            data[i].push(rec.get(i).and_then(|v| v.parse().ok()).unwrap_or(f64::NAN));
+        }
+    }
+    if data[0].len() < 2 {
+        return Ok(Vec::new());
+    }
+    // The figures are independent: drawn side by side, collected in their order.
+    let draw = |g: &Group| -> std::io::Result<FigureInfo> {
         let lines = g
             .cols
             .iter()
@@ -167,7 +173,7 @@ pub fn write_figures(dir: &Path) -> std::io::Result<Vec<FigureInfo>> {
         );
         let (_, _, ranges) = chart.write(dir, g.stem)?;
         let r = ranges[0];
-        out.push(FigureInfo {
+        Ok(FigureInfo {
             file: format!("{}.png", g.stem),
             svg: format!("{}.svg", g.stem),
             title: g.title.into(),
@@ -175,8 +181,19 @@ pub fn write_figures(dir: &Path) -> std::io::Result<Vec<FigureInfo>> {
             signals: g.cols.iter().map(|&i| cols[i].to_string()).collect(),
             t_range: [r.0, r.1],
             y_range: [r.2, r.3],
-        });
-    }
+        })
+    };
+    let drawn: Vec<std::io::Result<FigureInfo>> = std::thread::scope(|s| {
+        let handles: Vec<_> = groups.iter().map(|g| s.spawn(|| draw(g))).collect();
+        handles
+            .into_iter()
+            .map(|h| {
+                h.join()
+                    .unwrap_or_else(|_| Err(std::io::Error::other("drawing a figure panicked")))
+            })
+            .collect()
+    });
+    let out = drawn.into_iter().collect::<std::io::Result<Vec<_>>>()?;
     Ok(out)
 }
 
