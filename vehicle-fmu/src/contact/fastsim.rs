@@ -39,6 +39,11 @@ pub fn flexibilities(a: f64, b: f64, g: f64, c: &CreepCoefficients) -> (f64, f64
     (l1, l2, l3)
 }
 
+/// Strips integrated side by side in [`normalised`]: the traction along a strip is a serial
+/// chain (each element starts from the previous one's traction, through a square root and a
+/// division), so independent strips in lockstep keep the processor's pipelines full.
+const LANES: usize = 8;
+
 /// Normalised FASTSIM: returns (Fx, Fy)/(μN) and Mz/(μN √(ab)).
 /// `grid` strips across y, `grid` elements along x in every strip (grid ≥ 2).
 pub fn normalised(
@@ -51,39 +56,19 @@ pub fn normalised(
     let dy = 2.0 / n as f64;
     let b_over_a = 1.0 / a_over_b;
     let (mut sx, mut sy, mut sxpy, mut sypx) = (0.0, 0.0, 0.0, 0.0);
-    for j in 0..n {
-        let y = -1.0 + (j as f64 + 0.5) * dy;
-        let half = (1.0 - y * y).sqrt();
-        let dx = 2.0 * half / n as f64;
-        let wx = u.ux - u.us * b_over_a * y; // constant along the strip
-        let (mut px, mut py) = (0.0_f64, 0.0_f64);
-        let (mut fxs, mut fys, mut mxs) = (0.0, 0.0, 0.0);
-        for i in 0..n {
-            let x = half - (i as f64 + 0.5) * dx;
-            // Step from the previous centre (or the leading edge for i = 0) to this centre.
-            let step = if i == 0 { 0.5 * dx } else { dx };
-            let x_mid = x + 0.5 * step;
-            px -= wx * step;
-            py -= (u.uy + u.us * x_mid) * step;
-            let r2 = (1.0 - x * x - y * y).max(0.0);
-            let g = match bound {
-                TractionBound::Elliptic => r2.sqrt(),
-                TractionBound::Parabolic => r2,
-            };
-            let mag = (px * px + py * py).sqrt();
-            if mag > g {
-                let f = if mag > 0.0 { g / mag } else { 0.0 };
-                px *= f;
-                py *= f;
-            }
-            fxs += px;
-            fys += py;
-            mxs += x * py;
+    let mut j0 = 0;
+    while j0 < n {
+        let lanes = LANES.min(n - j0);
+        let strips = strips(j0, lanes, n, dy, b_over_a, u, bound);
+        // Summed over the strips in order, as one strip after the other.
+        for (k, &(y, dx, fxs, fys, mxs)) in strips.iter().take(lanes).enumerate() {
+            debug_assert_eq!(y, -1.0 + ((j0 + k) as f64 + 0.5) * dy);
+            sx += fxs * dx;
+            sy += fys * dx;
+            sxpy += mxs * dx;
+            sypx += y * fxs * dx;
         }
-        sx += fxs * dx;
-        sy += fys * dx;
-        sxpy += mxs * dx;
-        sypx += y * fxs * dx;
+        j0 += lanes;
     }
     let factor = match bound {
         TractionBound::Elliptic => 1.5 / std::f64::consts::PI,
@@ -91,6 +76,64 @@ pub fn normalised(
     } * dy;
     let mz = factor * (a_over_b.sqrt() * sxpy - b_over_a.sqrt() * sypx);
     (factor * sx, factor * sy, mz)
+}
+
+/// Strips `j0 .. j0 + lanes` (at most [`LANES`]): for each, its centre y, element length dx and
+/// the sums of px, py and x·py over its elements. Lanes past `lanes` repeat the last strip and
+/// are not used. Every lane does exactly the arithmetic of a strip integrated alone.
+#[inline]
+fn strips(
+    j0: usize,
+    lanes: usize,
+    n: usize,
+    dy: f64,
+    b_over_a: f64,
+    u: Normalised,
+    bound: TractionBound,
+) -> [(f64, f64, f64, f64, f64); LANES] {
+    let mut y = [0.0; LANES];
+    let mut half = [0.0; LANES];
+    let mut dx = [0.0; LANES];
+    let mut wx = [0.0; LANES];
+    for k in 0..LANES {
+        let j = j0 + k.min(lanes - 1);
+        y[k] = -1.0 + (j as f64 + 0.5) * dy;
+        half[k] = (1.0 - y[k] * y[k]).sqrt();
+        dx[k] = 2.0 * half[k] / n as f64;
+        wx[k] = u.ux - u.us * b_over_a * y[k]; // constant along the strip
+    }
+    let (mut px, mut py) = ([0.0_f64; LANES], [0.0_f64; LANES]);
+    let (mut fxs, mut fys, mut mxs) = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
+    let y2 = y.map(|y| y * y);
+    for i in 0..n {
+        let centre = i as f64 + 0.5;
+        // Step from the previous centre (or the leading edge for i = 0) to this centre; ×1 is exact.
+        let from = if i == 0 { 0.5 } else { 1.0 };
+        for k in 0..LANES {
+            let x = half[k] - centre * dx[k];
+            let step = from * dx[k];
+            let x_mid = x + 0.5 * step;
+            px[k] -= wx[k] * step;
+            py[k] -= (u.uy + u.us * x_mid) * step;
+            let r2 = (1.0 - x * x - y2[k]).max(0.0);
+            let g = match bound {
+                TractionBound::Elliptic => r2.sqrt(),
+                TractionBound::Parabolic => r2,
+            };
+            let mag = (px[k] * px[k] + py[k] * py[k]).sqrt();
+            // Beyond the bound (g ≥ 0, so then mag > 0) the traction is scaled back onto it
+            // (slip); a factor of exactly 1 elsewhere leaves it unchanged, without a branch that
+            // differs between the lanes.
+            let scaled = g / mag;
+            let f = if mag > g { scaled } else { 1.0 };
+            px[k] *= f;
+            py[k] *= f;
+            fxs[k] += px[k];
+            fys[k] += py[k];
+            mxs[k] += x * py[k];
+        }
+    }
+    std::array::from_fn(|k| (y[k], dx[k], fxs[k], fys[k], mxs[k]))
 }
 
 /// Dimensional inputs of one contact.
