@@ -390,7 +390,8 @@ impl Car {
     ) -> Result<usize, CarStepError> {
         let m = &self.model;
         let layer = self.layer;
-        let s0 = self.state;
+        // The state at t0, read in place (a copy of it would be ≈ 3.5 kB per step).
+        let s0 = &self.state;
         let alpha = st.hht.alpha;
         let t1 = t0 + st.h;
         let mut bases = [TrackKinematics::default(); WHEELSETS];
@@ -571,8 +572,10 @@ impl Car {
                         let f = -(1.0 + alpha) * on_track;
                         sub -= e * inverse.fixed_view::<TRACK_LOADS, TRACK_LOADS>(0, 0) * f;
                         lf[w] = LayerFactor { inverse, e, f };
-                        layer_factors = Some(lf);
                     }
+                }
+                if layer.is_some() {
+                    layer_factors = Some(lf);
                 }
                 self.factor = Some(Factor {
                     lu: CarLu::new(&j, fixed.bodies).ok_or(CarStepError::Singular)?,
@@ -631,18 +634,20 @@ impl Car {
                     dashpot[j] =
                         maxwell_state_after(ay.stiffness, &ay_steps[j], ay.elongation.dot(&q1));
                 }
-                self.state = CarState {
-                    q: q1,
-                    v: v1,
-                    a: a1,
-                    dashpot,
-                    contact_force: fc,
-                    contact: forces,
-                    contact_input,
-                    contact_lag: prev_n,
-                    layer: lay1,
-                    jacobian: latest.or(s0.jacobian),
-                };
+                // Written field by field, in place; the Jacobians carried stay unless rebuilt.
+                let end = &mut self.state;
+                end.q = q1;
+                end.v = v1;
+                end.a = a1;
+                end.dashpot = dashpot;
+                end.contact_force = fc;
+                end.contact = forces;
+                end.contact_input = contact_input;
+                end.contact_lag = prev_n;
+                end.layer = lay1;
+                if latest.is_some() {
+                    end.jacobian = latest;
+                }
                 return Ok(iter + 1);
             }
         }
