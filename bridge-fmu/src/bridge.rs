@@ -358,7 +358,7 @@ impl BridgeSolver {
         match &mut self.structure {
             Structure::Rigid => {}
             Structure::Full(hht) => {
-                hht.set_step_size(h)?;
+                hht.set_step_size(h, self.time)?;
                 nodal_loads(&self.model, start, &mut self.loads0);
                 nodal_loads(&self.model, end, &mut self.loads1);
                 self.f0.iter_mut().for_each(|x| *x = 0.0);

@@ -10,9 +10,19 @@
 
 use crate::sparse::{FactorError, Pattern, SparseCholesky};
 
-/// Relative change of the step below which K* is not refactorised: a few hundred ulps, far below
-/// any step change a user makes on purpose, far above the rounding of t_{n+1} − t_n.
+/// Relative change of the step below which K* is not refactorised, beside the rounding of
+/// t_{n+1} − t_n at the step's time ([`HhtIntegrator::set_step_size`]): a few thousand ulps, far
+/// below any step change a user makes on purpose.
 pub const SAME_STEP: f64 = 1e-12;
+
+/// What a step h = t_{n+1} − t_n computed from times near `t` may differ from the step meant by
+/// rounding alone: each time carries up to half an ulp of |t| (≈ 1.1e-16 |t|), so the difference up
+/// to about one ulp; four ulps leave margin for a time that is itself a sum. At t = 15 s and
+/// h = 1 ms that is 1.3e-11 h, above `SAME_STEP` alone: without it K* would be refactorised at
+/// almost every window after t ≈ 4 s.
+pub fn step_rounding(t: f64, h: f64) -> f64 {
+    4.0 * f64::EPSILON * (t.abs() + h.abs())
+}
 
 /// Rayleigh coefficients (a₀, a₁) of C = a₀ M + a₁ K giving ratio ζ at ω₁ and ω₂ (rad/s):
 /// ζ(ω) = a₀/(2ω) + a₁ω/2 (Clough & Penzien 1993 eq. 12-33).
@@ -186,15 +196,16 @@ impl HhtIntegrator {
         self.params
     }
 
-    /// Change the step; refactorises K* on the same pattern (no allocation) only if h changed by
-    /// more than rounding (`SAME_STEP`). A step within rounding of the factorised one is taken
-    /// with the factorised one: a master's t_{n+1} − t_n on a grid of equal steps varies by a few
-    /// ulps from window to window, and would otherwise refactorise K* at almost every window.
-    pub fn set_step_size(&mut self, h: f64) -> Result<(), HhtError> {
+    /// Change the step of a step starting at time `t` (s); refactorises K* on the same pattern
+    /// (no allocation) only if h changed by more than rounding (`SAME_STEP` and
+    /// [`step_rounding`]). A step within rounding of the factorised one is taken with the
+    /// factorised one: a master's t_{n+1} − t_n on a grid of equal steps varies by a few ulps of t
+    /// from window to window, and would otherwise refactorise K* at almost every window.
+    pub fn set_step_size(&mut self, h: f64, t: f64) -> Result<(), HhtError> {
         if !(h.is_finite() && h > 0.0) {
             return Err(HhtError::Step(h));
         }
-        if (h - self.h).abs() > SAME_STEP * self.h {
+        if (h - self.h).abs() > SAME_STEP * self.h + step_rounding(t, h) {
             self.refactor_to(h)?;
         }
         Ok(())
@@ -390,19 +401,25 @@ mod tests {
         let (f0, f1) = ([10.0, 0.0], [12.0, -1.0]);
         let mut exact = build(h);
         let mut jittered = build(h);
-        for n in 0..1000 {
-            let hn = (n + 1) as f64 * h - n as f64 * h;
-            assert!((hn - h).abs() <= SAME_STEP * h);
+        // Windows of a 1 ms grid early, after 4 s (where t's ulp makes the jitter exceed
+        // SAME_STEP alone) and after 100 s: none refactorises.
+        let windows = (0..1000).chain(4000..5000).chain(14_000..15_000).chain(100_000..100_500);
+        let mut beyond_same_step = 0;
+        for n in windows {
+            let t = n as f64 * h;
+            let hn = (n + 1) as f64 * h - t;
+            beyond_same_step += usize::from((hn - h).abs() > SAME_STEP * h);
             exact.step(&f0, &f1);
-            jittered.set_step_size(hn).unwrap();
+            jittered.set_step_size(hn, t).unwrap();
+            assert!(jittered.step_size() == h, "window {n}: h = {hn:e}");
             jittered.step(&f0, &f1);
         }
-        assert!(jittered.step_size() == h);
+        assert!(beyond_same_step > 100, "{beyond_same_step} steps beyond SAME_STEP alone");
         assert!(exact.u == jittered.u && exact.v == jittered.v && exact.a == jittered.a);
 
         let mut changed = build(h);
         let mut fresh = build(2.0 * h);
-        changed.set_step_size(2.0 * h).unwrap();
+        changed.set_step_size(2.0 * h, 0.0).unwrap();
         assert!(changed.step_size() == 2.0 * h);
         for _ in 0..100 {
             changed.step(&f0, &f1);
@@ -424,9 +441,9 @@ mod tests {
         other.a.clone_from(&exact.a);
         other.restore_step_size(exact.step_size()).unwrap();
         for _ in 0..50 {
-            exact.set_step_size(h_ulp).unwrap();
+            exact.set_step_size(h_ulp, 0.0).unwrap();
             exact.step(&f0, &f1);
-            other.set_step_size(h_ulp).unwrap();
+            other.set_step_size(h_ulp, 0.0).unwrap();
             other.step(&f0, &f1);
         }
         assert!(exact.u == other.u && exact.v == other.v && exact.a == other.a);
