@@ -315,35 +315,14 @@ impl BridgeSolver {
         }
     }
 
-    /// Overwrite time and state from slices of the solver's own size (no allocation).
-    pub fn restore_slices(
-        &mut self,
-        time: f64,
-        u: &[f64],
-        v: &[f64],
-        a: &[f64],
-    ) -> Result<(), BridgeError> {
-        let expected = self.size();
-        for got in [u.len(), v.len(), a.len()] {
-            if got != expected {
-                return Err(BridgeError::State { expected, got });
-            }
-        }
+    /// The integrator's (displacement, velocity, acceleration) vectors to be overwritten with a
+    /// saved state in place (full FE per equation, modal per mode, empty when rigid), and its time.
+    pub fn state_slices_mut(&mut self) -> (&mut f64, &mut [f64], &mut [f64], &mut [f64]) {
         match &mut self.structure {
-            Structure::Rigid => {}
-            Structure::Full(h) => {
-                h.u.copy_from_slice(u);
-                h.v.copy_from_slice(v);
-                h.a.copy_from_slice(a);
-            }
-            Structure::Modal(m) => {
-                m.q.copy_from_slice(u);
-                m.qd.copy_from_slice(v);
-                m.qdd.copy_from_slice(a);
-            }
+            Structure::Rigid => (&mut self.time, &mut [], &mut [], &mut []),
+            Structure::Full(h) => (&mut self.time, &mut h.u, &mut h.v, &mut h.a),
+            Structure::Modal(m) => (&mut self.time, &mut m.q, &mut m.qd, &mut m.qdd),
         }
-        self.time = time;
-        Ok(())
     }
 
     /// Advance from t to t + h with wheelset loads `start` at t and `end` at t + h (linear in

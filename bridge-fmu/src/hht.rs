@@ -403,7 +403,10 @@ mod tests {
         let mut jittered = build(h);
         // Windows of a 1 ms grid early, after 4 s (where t's ulp makes the jitter exceed
         // SAME_STEP alone) and after 100 s: none refactorises.
-        let windows = (0..1000).chain(4000..5000).chain(14_000..15_000).chain(100_000..100_500);
+        let windows = (0..1000)
+            .chain(4000..5000)
+            .chain(14_000..15_000)
+            .chain(100_000..100_500);
         let mut beyond_same_step = 0;
         for n in windows {
             let t = n as f64 * h;
@@ -414,7 +417,10 @@ mod tests {
             assert!(jittered.step_size() == h, "window {n}: h = {hn:e}");
             jittered.step(&f0, &f1);
         }
-        assert!(beyond_same_step > 100, "{beyond_same_step} steps beyond SAME_STEP alone");
+        assert!(
+            beyond_same_step > 100,
+            "{beyond_same_step} steps beyond SAME_STEP alone"
+        );
         assert!(exact.u == jittered.u && exact.v == jittered.v && exact.a == jittered.a);
 
         let mut changed = build(h);

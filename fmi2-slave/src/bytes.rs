@@ -52,6 +52,8 @@ pub fn put_str(out: &mut Vec<u8>, s: &str) {
 }
 
 /// Reads what the `put_*` functions wrote; every read is bounds-checked (corrupt data is an error).
+/// A clone reads on from the same place (to check what follows before using it).
+#[derive(Clone)]
 pub struct Reader<'a> {
     buf: &'a [u8],
     pos: usize,

@@ -35,8 +35,6 @@ pub struct FeBridge {
     h_prev: f64,
     /// Speeds used for the current outputs, m/s.
     speed: Vec<f64>,
-    /// Scratch for restoring state without allocating.
-    scratch: Vec<f64>,
 }
 
 fn err(context: &str, e: impl std::fmt::Display) -> SimError {
@@ -164,7 +162,6 @@ impl FeBridge {
             x_prev: vec![0.0; k],
             h_prev: 0.0,
             speed: vec![0.0; k],
-            scratch: Vec::new(),
         })
     }
 
@@ -293,18 +290,29 @@ impl BridgeSim for FeBridge {
                 mx: r.f64()?,
             };
         }
-        self.scratch.resize(3 * n, 0.0);
-        let (u, rest) = self.scratch.split_at_mut(n);
-        let (v, a) = rest.split_at_mut(n);
+        // The integrator's vectors are read in place (≈ 3 × 8 bytes per equation at every
+        // rollback): their lengths and the end of the state are checked first, so a bad state
+        // changes nothing.
+        let mut check = r.clone();
+        for what in ["displacements", "velocities", "accelerations"] {
+            let got = check.u64()? as usize;
+            if got != n {
+                return Err(bad(&format!(
+                    "{what}: {got} values where this model has {n}"
+                )));
+            }
+            check.take(8 * n)?;
+        }
+        check.finish()?;
+        let (t, u, v, a) = self.solver.state_slices_mut();
         read_into(&mut r, u, "displacements")?;
         read_into(&mut r, v, "velocities")?;
         read_into(&mut r, a, "accelerations")?;
-        r.finish()?;
+        *t = time;
         debug_assert_eq!(self.x_prev.len(), k);
         self.h_prev = h_prev;
         self.solver
-            .restore_slices(time, u, v, a)
-            .and_then(|()| self.solver.restore_factorised_step(factorised_step))
+            .restore_factorised_step(factorised_step)
             .map_err(|e| SimError::State(format!("bridge FMU state: {e}")))
     }
 }
