@@ -135,6 +135,14 @@ pub struct HhtIntegrator {
     rhs: Vec<f64>,
     t1: Vec<f64>,
     t2: Vec<f64>,
+    /// K t1 and M t2 of the last step, which depend only on the start state (u, v, a) and h:
+    /// an implicit coupling steps again from the same restored state at every iteration with new
+    /// loads only, and then the two products (a pass over both matrices) are reused.
+    kt1: Vec<f64>,
+    mt2: Vec<f64>,
+    /// The start state (u | v | a) and step `kt1`, `mt2` belong to (h NaN: none yet).
+    products_of: Vec<f64>,
+    products_h: f64,
 }
 
 impl std::fmt::Debug for HhtIntegrator {
@@ -181,6 +189,10 @@ impl HhtIntegrator {
             rhs: vec![0.0; n],
             t1: vec![0.0; n],
             t2: vec![0.0; n],
+            kt1: vec![0.0; n],
+            mt2: vec![0.0; n],
+            products_of: vec![0.0; 3 * n],
+            products_h: f64::NAN,
         })
     }
 
@@ -257,19 +269,31 @@ impl HhtIntegrator {
         let n = self.n();
         let s = self.params.coefficients(self.h);
         let al = self.params.alpha;
-        // t1 = u₀ + a₁ʳ cv, t2 = a₀ʳ cv − p, with cv = cvv v₀ + cva a₀ and p = c2 v₀ + c3 a₀.
-        for i in 0..n {
-            let cv = s.cvv * self.v[i] + s.cva * self.a[i];
-            let p = s.c2 * self.v[i] + s.c3 * self.a[i];
-            self.t1[i] = self.u[i] + self.a1r * cv;
-            self.t2[i] = self.a0r * cv - p;
+        if !self.products_are_current() {
+            // t1 = u₀ + a₁ʳ cv, t2 = a₀ʳ cv − p, with cv = cvv v₀ + cva a₀ and p = c2 v₀ + c3 a₀.
+            for i in 0..n {
+                let cv = s.cvv * self.v[i] + s.cva * self.a[i];
+                let p = s.c2 * self.v[i] + s.c3 * self.a[i];
+                self.t1[i] = self.u[i] + self.a1r * cv;
+                self.t2[i] = self.a0r * cv - p;
+            }
+            self.pattern.mul2(
+                (&self.k, &self.t1),
+                (&self.m, &self.t2),
+                &mut self.kt1,
+                &mut self.mt2,
+            );
+            let (u, rest) = self.products_of.split_at_mut(n);
+            let (v, a) = rest.split_at_mut(n);
+            u.copy_from_slice(&self.u);
+            v.copy_from_slice(&self.v);
+            a.copy_from_slice(&self.a);
+            self.products_h = self.h;
         }
         // rhs = F_α − K t1 − M t2 with F_α = (1 − α) F₁ + α F₀.
         for i in 0..n {
-            self.rhs[i] = (1.0 - al) * f1[i] + al * f0[i];
+            self.rhs[i] = (1.0 - al) * f1[i] + al * f0[i] - self.kt1[i] - self.mt2[i];
         }
-        self.pattern
-            .sub_mul2(&mut self.rhs, (&self.k, &self.t1), (&self.m, &self.t2));
         self.chol.solve_in_place(&mut self.rhs);
         let h = self.h;
         let g = self.params.gamma;
@@ -280,6 +304,18 @@ impl HhtIntegrator {
             self.a[i] = a1;
             self.u[i] += du;
         }
+    }
+
+    /// Whether `kt1`, `mt2` were computed for this step and exactly (bit for bit) this start
+    /// state. Comparing the state costs a fifth of recomputing the products, and it cannot be
+    /// fooled by a state changed through the public vectors.
+    fn products_are_current(&self) -> bool {
+        let n = self.n();
+        let same = |a: &[f64], b: &[f64]| a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits());
+        self.products_h.to_bits() == self.h.to_bits()
+            && same(&self.products_of[..n], &self.u)
+            && same(&self.products_of[n..2 * n], &self.v)
+            && same(&self.products_of[2 * n..], &self.a)
     }
 
     /// Kinetic plus strain energy ½vᵀMv + ½uᵀKu, J (uses scratch vectors).
@@ -453,6 +489,60 @@ mod tests {
             other.step(&f0, &f1);
         }
         assert!(exact.u == other.u && exact.v == other.v && exact.a == other.a);
+    }
+
+    /// Stepping again from a restored start state with other loads (an implicit coupling's
+    /// iteration) reuses K t1 and M t2 and gives the bits of an integrator that never stepped
+    /// before; a start state changed in one bit is not taken for the cached one.
+    #[test]
+    fn a_step_repeated_from_its_start_state_gives_the_bits_of_a_first_step() {
+        let pattern = Pattern::from_entries(2, &[(0, 0), (0, 1), (1, 0), (1, 1)]);
+        let at = |r: usize, c: usize| pattern.position(r, c).unwrap();
+        let mut k = vec![0.0; pattern.nnz()];
+        let mut m = vec![0.0; pattern.nnz()];
+        for (r, c, kv, mv) in [
+            (0, 0, 3e4, 2.0),
+            (0, 1, -1e4, 0.0),
+            (1, 0, -1e4, 0.0),
+            (1, 1, 1e4, 1.0),
+        ] {
+            k[at(r, c)] = kv;
+            m[at(r, c)] = mv;
+        }
+        let start = |i: &mut HhtIntegrator| {
+            i.u.copy_from_slice(&[1e-3, -2e-4]);
+            i.v.copy_from_slice(&[0.3, 0.1]);
+            i.a.copy_from_slice(&[-5.0, 2.0]);
+        };
+        let build = || {
+            let mut i = HhtIntegrator::new(&pattern, &k, &m, (0.1, 1e-4), 0.05, 1e-3).unwrap();
+            start(&mut i);
+            i
+        };
+        let bits = |i: &HhtIntegrator| -> Vec<u64> {
+            i.u.iter()
+                .chain(&i.v)
+                .chain(&i.a)
+                .map(|x| x.to_bits())
+                .collect()
+        };
+        let (f0, first, second) = ([10.0, 0.0], [12.0, -1.0], [11.0, 3.0]);
+        let mut iterated = build();
+        iterated.step(&f0, &first);
+        start(&mut iterated);
+        iterated.step(&f0, &second);
+        let mut fresh = build();
+        fresh.step(&f0, &second);
+        assert_eq!(bits(&iterated), bits(&fresh));
+        // One bit of one velocity changed: the products are recomputed.
+        start(&mut iterated);
+        iterated.v[1] = f64::from_bits(iterated.v[1].to_bits() + 1);
+        iterated.step(&f0, &second);
+        let mut moved = build();
+        moved.v[1] = f64::from_bits(moved.v[1].to_bits() + 1);
+        moved.step(&f0, &second);
+        assert_eq!(bits(&iterated), bits(&moved));
+        assert_ne!(bits(&moved), bits(&fresh));
     }
 
     /// Rayleigh damping from two frequencies gives exactly ζ at both of them.

@@ -68,17 +68,24 @@ impl Pattern {
         }
     }
 
-    /// y ← y − A x − B z for two matrices on this pattern, in one pass over it: the same sums, in
-    /// the same order, as `mul` with A and with B, subtracted in that order.
-    pub fn sub_mul2(&self, y: &mut [f64], (a, x): (&[f64], &[f64]), (b, z): (&[f64], &[f64])) {
-        for (j, yj) in y.iter_mut().enumerate().take(self.n) {
+    /// A x into `ax` and B z into `bz` for two matrices on this pattern, in one pass over it: the
+    /// same sums, in the same order, as `mul` with A and with B.
+    pub fn mul2(
+        &self,
+        (a, x): (&[f64], &[f64]),
+        (b, z): (&[f64], &[f64]),
+        ax: &mut [f64],
+        bz: &mut [f64],
+    ) {
+        for (j, (yj, wj)) in ax.iter_mut().zip(bz.iter_mut()).enumerate().take(self.n) {
             let (s, e) = (self.col_ptr[j], self.col_ptr[j + 1]);
             let (mut sa, mut sb) = (0.0, 0.0);
             for ((va, vb), &i) in a[s..e].iter().zip(&b[s..e]).zip(&self.row_idx[s..e]) {
                 sa += va * x[i];
                 sb += vb * z[i];
             }
-            *yj = *yj - sa - sb;
+            *yj = sa;
+            *wj = sb;
         }
     }
 
@@ -211,10 +218,11 @@ mod tests {
         let (mut ax, mut bz) = (vec![0.0; n], vec![0.0; n]);
         p.mul(&a, &x, &mut ax);
         p.mul(&b, &z, &mut bz);
-        let mut y = f.clone();
-        p.sub_mul2(&mut y, (&a, &x), (&b, &z));
+        let (mut ax2, mut bz2) = (vec![0.0; n], vec![0.0; n]);
+        p.mul2((&a, &x), (&b, &z), &mut ax2, &mut bz2);
         for j in 0..n {
-            assert_eq!(y[j].to_bits(), (f[j] - ax[j] - bz[j]).to_bits(), "row {j}");
+            assert_eq!(ax2[j].to_bits(), ax[j].to_bits(), "row {j}");
+            assert_eq!(bz2[j].to_bits(), bz[j].to_bits(), "row {j}");
         }
         // And `mul` is A x: the 7-cycle's row 0 has the diagonal and its neighbours 1 and 6.
         let expect0 = a[p.position(0, 0).unwrap()] * x[0]
