@@ -19,6 +19,10 @@ master during the steps, the processor time of the run (user + system, all threa
 sensitive to other load than the wall time), and the rest: loading, instantiating and initialising the FMUs, writing
 results), the ratios between the runs, and the load average before and after.
 
+With --repeat N the variants run in turn N times and each row is the run of median wall time
+(the walls of all rounds are printed below the table): this host's speed drifts by tens of per cent
+within minutes, which a single sequence of runs mistakes for differences between the variants.
+
 Every variant is written as a coupling file to <out>/scenarios/ with absolute FMU paths; every
 run's outputs go to <out>/<variant>/ (summary.json, timeseries.csv, ...).
 """
@@ -156,6 +160,8 @@ def main():
                     help="simulated seconds of the Rust-vs-fmpy comparison (0: skip it), s")
     ap.add_argument("--relaxation", type=float, default=0.5,
                     help="constant relaxation of the Rust-vs-fmpy comparison")
+    ap.add_argument("--repeat", type=int, default=1,
+                    help="run the variants in turn this many times; each is reported by its median-wall run")
     ap.add_argument("--only", default="", help="comma-separated subset of main,modal,monolithic,monolithic-matched,isolated,fmpy")
     a = ap.parse_args()
 
@@ -201,27 +207,39 @@ def main():
         files[k].write_text(json.dumps(s, indent=1))
 
     load_before = load_average()
+
+    def one_round():
+        rows = []
+        if "main" in only:
+            rows.append(("main (full FE, partitioned)", run_rust(a.viaduct, files["main"], out / "main")))
+        if "modal" in only:
+            rows.append(("modal bridge", run_rust(a.viaduct, files["modal"], out / "modal")))
+        if "monolithic" in only:
+            rows.append(("monolithic", run_rust(a.viaduct, files["monolithic"], out / "monolithic")))
+        if "monolithic-matched" in only:
+            rows.append(("monolithic, partitioned tolerance",
+                         run_rust(a.viaduct, files["monolithic-matched"], out / "monolithic-matched")))
+        if "one-thread" in only:
+            rows.append(("main, vehicle on one thread", run_rust(a.viaduct, files["main"], out / "one-thread",
+                                                                env={"VIADUCT_VEHICLE_THREADS": "1"})))
+        if "isolated" in only:
+            rows.append(("main, --isolation process",
+                         run_rust(a.viaduct, files["main"], out / "isolated", ["--isolation", "process"])))
+        if "fmpy" in only:
+            rows.append((f"Rust master, {a.fmpy_window:g} s, ω = {a.relaxation:g}",
+                         run_rust(a.viaduct, files["window"], out / "window")))
+            rows.append((f"fmpy master, {a.fmpy_window:g} s, ω = {a.relaxation:g}",
+                         run_fmpy(window, window["time"]["stop"], a.relaxation)))
+        return rows
+
+    # The host's speed drifts by tens of per cent within minutes: with --repeat N the variants run
+    # in turn N times and each is reported by its run of median wall time.
+    rounds = [one_round() for _ in range(max(a.repeat, 1))]
     rows = []
-    if "main" in only:
-        rows.append(("main (full FE, partitioned)", run_rust(a.viaduct, files["main"], out / "main")))
-    if "modal" in only:
-        rows.append(("modal bridge", run_rust(a.viaduct, files["modal"], out / "modal")))
-    if "monolithic" in only:
-        rows.append(("monolithic", run_rust(a.viaduct, files["monolithic"], out / "monolithic")))
-    if "monolithic-matched" in only:
-        rows.append(("monolithic, partitioned tolerance",
-                     run_rust(a.viaduct, files["monolithic-matched"], out / "monolithic-matched")))
-    if "one-thread" in only:
-        rows.append(("main, vehicle on one thread", run_rust(a.viaduct, files["main"], out / "one-thread",
-                                                            env={"VIADUCT_VEHICLE_THREADS": "1"})))
-    if "isolated" in only:
-        rows.append(("main, --isolation process",
-                     run_rust(a.viaduct, files["main"], out / "isolated", ["--isolation", "process"])))
-    if "fmpy" in only:
-        rows.append((f"Rust master, {a.fmpy_window:g} s, ω = {a.relaxation:g}",
-                     run_rust(a.viaduct, files["window"], out / "window")))
-        rows.append((f"fmpy master, {a.fmpy_window:g} s, ω = {a.relaxation:g}",
-                     run_fmpy(window, window["time"]["stop"], a.relaxation)))
+    for i, (name, _) in enumerate(rounds[0]):
+        runs = sorted((r[i][1] for r in rounds), key=lambda r: r["wall"])
+        median = runs[len(runs) // 2]
+        rows.append((name, {**median, "walls": [r[i][1]["wall"] for r in rounds]}))
     load_after = load_average()
 
     print(f"\nscenario {path.relative_to(REPO) if path.is_relative_to(REPO) else path}  "
@@ -234,6 +252,9 @@ def main():
         share = 100.0 * r["master"] / max(r["fmus"] + r["master"], 1e-300)
         print(f"{name:<34} {r['simulated']:>11.3f} {r['wall']:>8.2f} {r['cpu']:>7.2f} {rtf:>6.3f} {r['iterations']:>8.3f} "
               f"{r['fmus']:>8.2f} {r['master']:>9.3f} {share:>8.1f}% {r['wall'] - r['fmus'] - r['master']:>8.2f}")
+    if a.repeat > 1:
+        print(f"(median of {a.repeat} rounds; walls per round: " + "; ".join(
+            f"{n.split(',')[0]} " + " ".join(f"{w:.2f}" for w in r["walls"]) for n, r in rows) + ")")
     by = dict(rows)
 
     def ratio(label, a_name, b_name):

@@ -3,6 +3,7 @@
 # scripts/main.sh), packs the FMUs, then runs back to back on the main job's case the partitioned
 # full-FE run, the modal-bridge variant, the monolithic solve and the Rust and fmpy-driven masters
 # on an equal window, and prints one table with the load average. Options (scripts/bench.py):
+#   --repeat N           run the variants in turn N times, report each by its median-wall run
 #   --isolation          also the main job with --isolation process (the isolation overhead)
 #   --one-thread         also the main job with the vehicle's cars on one thread
 #   --fmpy-window S      simulated seconds of the Rust-vs-fmpy comparison (default 1; 0 skips it)

@@ -214,7 +214,6 @@ mod tests {
         let (a, b) = (vals(0.7), vals(1.3));
         let x: Vec<f64> = (0..n).map(|i| 1.0 + 0.1 * i as f64).collect();
         let z: Vec<f64> = (0..n).map(|i| (i as f64).cos()).collect();
-        let f: Vec<f64> = (0..n).map(|i| 3.0 - i as f64).collect();
         let (mut ax, mut bz) = (vec![0.0; n], vec![0.0; n]);
         p.mul(&a, &x, &mut ax);
         p.mul(&b, &z, &mut bz);
