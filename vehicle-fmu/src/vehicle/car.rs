@@ -170,6 +170,40 @@ pub struct Car {
     /// Static equilibrium on the undeformed straight track (first `solve_static` with zero inputs):
     /// the reference the static solve starts from on a displaced track.
     pub(super) straight: Option<CarVector>,
+    /// Where the last step from a start began and ended (see `WarmStart`).
+    warm: Option<WarmStart>,
+}
+
+/// The last step taken: its start (time, step, q, v, a) and its end displacements. An implicit
+/// co-simulation restores the start state at every coupling iteration and steps again with
+/// slightly corrected track inputs; the previous iteration's end is then a far closer Newton start
+/// than the predictor. It is used only for a step from exactly (bit for bit) the same start, so
+/// the first step of every window starts from the predictor as it would after a restore from a
+/// serialised state, and a resumed run takes the same iterations.
+#[derive(Debug, Clone)]
+struct WarmStart {
+    t0: f64,
+    h: f64,
+    q0: CarVector,
+    v0: CarVector,
+    a0: CarVector,
+    q1: CarVector,
+    layer_u1: [LayerVector; WHEELSETS],
+}
+
+impl WarmStart {
+    fn starts_at(&self, t0: f64, h: f64, s: &CarState) -> bool {
+        let same = |a: &CarVector, b: &CarVector| {
+            a.iter()
+                .zip(b.iter())
+                .all(|(x, y)| x.to_bits() == y.to_bits())
+        };
+        self.t0.to_bits() == t0.to_bits()
+            && self.h.to_bits() == h.to_bits()
+            && same(&self.q0, &s.q)
+            && same(&self.v0, &s.v)
+            && same(&self.a0, &s.a)
+    }
 }
 
 /// Relative state of wheelset `w` against the track (paper eq. 3) from the car's q, v.
@@ -216,6 +250,7 @@ impl Car {
             factor: None,
             step_matrices: None,
             straight: None,
+            warm: None,
         }
     }
 
@@ -432,10 +467,23 @@ impl Car {
             }
         }
 
-        // Predictor: constant acceleration, or the state at t0.
-        let mut q1 = match start {
-            Start::Predictor => CarVector::from_fn(|i, _| st.predict(s0.q[i], s0.v[i], s0.a[i])),
-            Start::Held => s0.q,
+        // Predictor: the end of the last step from this very start, else constant acceleration;
+        // or the state at t0.
+        let warm = self
+            .warm
+            .as_ref()
+            .filter(|w| start == Start::Predictor && w.starts_at(t0, st.h, s0));
+        let mut q1 = match (start, warm) {
+            (Start::Predictor, Some(w)) => {
+                for (l, u) in lay1.iter_mut().zip(&w.layer_u1) {
+                    l.u = *u;
+                }
+                w.q1
+            }
+            (Start::Predictor, None) => {
+                CarVector::from_fn(|i, _| st.predict(s0.q[i], s0.v[i], s0.a[i]))
+            }
+            (Start::Held, _) => s0.q,
         };
         let mut v1 = CarVector::zeros();
         let mut a1 = CarVector::zeros();
@@ -634,6 +682,15 @@ impl Car {
                     dashpot[j] =
                         maxwell_state_after(ay.stiffness, &ay_steps[j], ay.elongation.dot(&q1));
                 }
+                self.warm = Some(WarmStart {
+                    t0,
+                    h: st.h,
+                    q0: s0.q,
+                    v0: s0.v,
+                    a0: s0.a,
+                    q1,
+                    layer_u1: std::array::from_fn(|w| lay1[w].u),
+                });
                 // Written field by field, in place; the Jacobians carried stay unless rebuilt.
                 let end = &mut self.state;
                 end.q = q1;
@@ -991,6 +1048,51 @@ pub(super) mod tests {
         let drift = (car.state.q - f.car.state.q).amax();
         assert!(drift < 1e-10, "drift {drift} m");
         assert!(car.state.v.amax() < 1e-7, "v {}", car.state.v.amax());
+    }
+
+    /// A step taken again from the same start with a slightly moved track (a coupling iteration)
+    /// starts from the previous end: fewer Newton iterations, and the solution of a car that never
+    /// took the first step, to the Newton tolerance. A step from another start uses the predictor.
+    #[test]
+    fn a_step_repeated_from_its_start_begins_at_the_last_end() {
+        let f = fixture();
+        let mut dq = CarVector::zeros();
+        dq[CARBODY + body::Y] = 2e-3;
+        dq[wheelset(1) + wheelset::Y] = 1e-3;
+        let mut car = released(dq, 3, JacobianUpdate::EveryStep);
+        let cold = car.clone();
+        let st = Hht::new(-0.05).unwrap().step(1e-3);
+        let nc = newton(JacobianUpdate::EveryStep);
+        let mut moved = held();
+        for (w, i) in moved.iter_mut().enumerate() {
+            i.value.y = 2e-6 * (w as f64 + 1.0);
+            i.value.z = -1e-6;
+        }
+        let start = car.state;
+        car.step(&f.contact, &held(), 3e-3, &st, &nc).unwrap();
+        car.state = start;
+        let again = car.step(&f.contact, &moved, 3e-3, &st, &nc).unwrap();
+        let mut fresh = cold.clone();
+        let predicted = fresh.step(&f.contact, &moved, 3e-3, &st, &nc).unwrap();
+        assert!(
+            again < predicted,
+            "{again} iterations against {predicted} from the predictor"
+        );
+        let diff = (car.state.q - fresh.state.q).amax();
+        assert!(diff < 1e-11, "solutions differ by {diff} m");
+        // The next window starts at another time: the predictor, as for the car never warm.
+        let mut next = car.clone();
+        let mut next_fresh = fresh.clone();
+        next_fresh.state = next.state;
+        let a = next.step(&f.contact, &moved, 4e-3, &st, &nc).unwrap();
+        let b = next_fresh.step(&f.contact, &moved, 4e-3, &st, &nc).unwrap();
+        assert_eq!(a, b);
+        assert!(next
+            .state
+            .q
+            .iter()
+            .zip(next_fresh.state.q.iter())
+            .all(|(x, y)| x.to_bits() == y.to_bits()));
     }
 
     /// Discrete momentum balance of the HHT step (paper eq. 1): for every rigid motion r of the car
