@@ -174,11 +174,13 @@ pub struct Car {
     warm: Option<WarmStart>,
 }
 
-/// The last step taken: its start (time, step, q, v, a) and its end displacements. An implicit
-/// co-simulation restores the start state at every coupling iteration and steps again with
-/// slightly corrected track inputs; the previous iteration's end is then a far closer Newton start
-/// than the predictor. It is used only for a step from exactly (bit for bit) the same start, so
-/// the first step of every window starts from the predictor as it would after a restore from a
+/// The last step taken: its start (time, step, q, v, a), its end displacements, its last
+/// factorised Newton matrix and the contact Jacobians it ended with. An implicit co-simulation
+/// restores the start state at every coupling iteration and steps again with slightly corrected
+/// track inputs; the previous iteration's end is then a far closer Newton start than the
+/// predictor, and its matrix, built at almost the same iterate, serves until the iteration is slow
+/// (`step_from`). It is used only for a step from exactly (bit for bit) the same start, so the
+/// first step of every window starts from the predictor as it would after a restore from a
 /// serialised state, and a resumed run takes the same iterations.
 #[derive(Debug, Clone)]
 struct WarmStart {
@@ -189,6 +191,8 @@ struct WarmStart {
     a0: CarVector,
     q1: CarVector,
     layer_u1: [LayerVector; WHEELSETS],
+    factor: Option<Factor>,
+    jacobian: Option<[ContactJacobian; WHEELSETS]>,
 }
 
 impl WarmStart {
@@ -497,6 +501,13 @@ impl Car {
         if !reuse_ok {
             self.factor = None;
         }
+        // A step again from the same start takes the previous iteration's matrix.
+        let warm_matrix = newton.jacobian == JacobianUpdate::EveryStep
+            && warm.is_some_and(|w| w.factor.is_some());
+        if warm_matrix {
+            self.factor = warm.and_then(|w| w.factor.clone());
+        }
+        let warm_jacobian = warm.and_then(|w| w.jacobian);
         let mut last = f64::INFINITY;
         // The contact Jacobians of this step's last fresh rebuild, for the next step.
         let mut latest = None;
@@ -538,6 +549,8 @@ impl Car {
             // iterate (`fresh`) or with the ones the state carries from the previous step.
             let (rebuild, fresh) = match (newton.jacobian, s0.jacobian) {
                 (JacobianUpdate::EveryIteration, _) => (true, true),
+                // From the previous iteration's end with its matrix: rebuilt only when slow.
+                (JacobianUpdate::EveryStep, _) if warm_matrix => (iter >= 3, true),
                 (JacobianUpdate::EveryStep, Some(_)) if iter == 0 => (true, false),
                 // Modified Newton, turning into full Newton when it converges slowly (kinks of the
                 // contact geometry, saturation of the creep forces).
@@ -690,6 +703,8 @@ impl Car {
                     a0: s0.a,
                     q1,
                     layer_u1: std::array::from_fn(|w| lay1[w].u),
+                    factor: self.factor.clone(),
+                    jacobian: latest.or(warm_jacobian).or(s0.jacobian),
                 });
                 // Written field by field, in place; the Jacobians carried stay unless rebuilt.
                 let end = &mut self.state;
@@ -702,8 +717,9 @@ impl Car {
                 end.contact_input = contact_input;
                 end.contact_lag = prev_n;
                 end.layer = lay1;
-                if latest.is_some() {
-                    end.jacobian = latest;
+                // Those of this step's last fresh rebuild, else of the previous iteration's.
+                if let Some(j) = latest.or(warm_jacobian) {
+                    end.jacobian = Some(j);
                 }
                 return Ok(iter + 1);
             }
