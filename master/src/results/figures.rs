@@ -149,7 +149,8 @@ pub fn write_figures(dir: &Path) -> std::io::Result<Vec<FigureInfo>> {
     if data[0].len() < 2 {
         return Ok(Vec::new());
     }
-    // The figures are independent: drawn side by side, collected in their order.
+    // The figures are independent: each drawn on a thread of its own (here if none can be
+    // started), collected in their order.
     let draw = |g: &Group| -> std::io::Result<FigureInfo> {
         let lines = g
             .cols
@@ -184,12 +185,18 @@ pub fn write_figures(dir: &Path) -> std::io::Result<Vec<FigureInfo>> {
         })
     };
     let drawn: Vec<std::io::Result<FigureInfo>> = std::thread::scope(|s| {
-        let handles: Vec<_> = groups.iter().map(|g| s.spawn(|| draw(g))).collect();
+        let handles: Vec<_> = groups
+            .iter()
+            .map(|g| std::thread::Builder::new().spawn_scoped(s, || draw(g)))
+            .collect();
         handles
             .into_iter()
-            .map(|h| {
-                h.join()
-                    .unwrap_or_else(|_| Err(std::io::Error::other("drawing a figure panicked")))
+            .zip(&groups)
+            .map(|(h, g)| match h {
+                Ok(h) => h
+                    .join()
+                    .unwrap_or_else(|_| Err(std::io::Error::other("drawing a figure panicked"))),
+                Err(_) => draw(g),
             })
             .collect()
     });
