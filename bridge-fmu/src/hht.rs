@@ -410,11 +410,9 @@ mod tests {
         assert!((amplitude - 1.0).abs() < 1e-9, "{amplitude}");
     }
 
-    /// Two masses on springs (a 2×2 system) stepped with jittered steps t_{n+1} − t_n of a grid:
-    /// the factorised step is kept (same bits as the exact step), while a real change of the step
-    /// refactorises and gives the bits of an integrator built for the new step.
-    #[test]
-    fn rounding_jitter_of_the_step_keeps_the_factorisation_and_a_real_change_does_not() {
+    /// Two masses on springs: K = [[3e4, −1e4], [−1e4, 1e4]] N/m, M = diag(2, 1) kg, on their
+    /// pattern.
+    fn two_masses() -> (Pattern, Vec<f64>, Vec<f64>) {
         let pattern = Pattern::from_entries(2, &[(0, 0), (0, 1), (1, 0), (1, 1)]);
         let at = |r: usize, c: usize| pattern.position(r, c).unwrap();
         let mut k = vec![0.0; pattern.nnz()];
@@ -428,6 +426,15 @@ mod tests {
             k[at(r, c)] = kv;
             m[at(r, c)] = mv;
         }
+        (pattern, k, m)
+    }
+
+    /// Two masses on springs (a 2×2 system) stepped with jittered steps t_{n+1} − t_n of a grid:
+    /// the factorised step is kept (same bits as the exact step), while a real change of the step
+    /// refactorises and gives the bits of an integrator built for the new step.
+    #[test]
+    fn rounding_jitter_of_the_step_keeps_the_factorisation_and_a_real_change_does_not() {
+        let (pattern, k, m) = two_masses();
         let h = 1e-3;
         let build = |h: f64| {
             let mut i = HhtIntegrator::new(&pattern, &k, &m, (0.1, 1e-4), 0.05, h).unwrap();
@@ -496,19 +503,7 @@ mod tests {
     /// before; a start state changed in one bit is not taken for the cached one.
     #[test]
     fn a_step_repeated_from_its_start_state_gives_the_bits_of_a_first_step() {
-        let pattern = Pattern::from_entries(2, &[(0, 0), (0, 1), (1, 0), (1, 1)]);
-        let at = |r: usize, c: usize| pattern.position(r, c).unwrap();
-        let mut k = vec![0.0; pattern.nnz()];
-        let mut m = vec![0.0; pattern.nnz()];
-        for (r, c, kv, mv) in [
-            (0, 0, 3e4, 2.0),
-            (0, 1, -1e4, 0.0),
-            (1, 0, -1e4, 0.0),
-            (1, 1, 1e4, 1.0),
-        ] {
-            k[at(r, c)] = kv;
-            m[at(r, c)] = mv;
-        }
+        let (pattern, k, m) = two_masses();
         let start = |i: &mut HhtIntegrator| {
             i.u.copy_from_slice(&[1e-3, -2e-4]);
             i.v.copy_from_slice(&[0.3, 0.1]);

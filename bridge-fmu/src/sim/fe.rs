@@ -326,9 +326,5 @@ fn read_into(r: &mut Reader<'_>, dst: &mut [f64], what: &str) -> Result<(), SimE
             dst.len()
         )));
     }
-    let raw = r.take(8 * n)?;
-    for (d, c) in dst.iter_mut().zip(raw.chunks_exact(8)) {
-        *d = f64::from_le_bytes(c.try_into().expect("chunks of 8"));
-    }
-    Ok(())
+    Ok(r.f64_into(dst)?)
 }

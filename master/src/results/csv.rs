@@ -83,8 +83,8 @@ const ROWS_IN_FLIGHT: usize = 256;
 /// `timeseries.csv`: `time` and one column per monitored output (`component.variable`).
 ///
 /// The rows are formatted and written on a thread of their own: the shortest round-trip form of
-/// the ≈ 300 numbers of a row costs about as much as a modal-bridge coupling step's own work, and
-/// the simulating thread only copies them. The rows reach the file in the order written, so the
+/// the ≈ 300 numbers of a row took 5 % of the simulating thread's time in the main job (perf
+/// samples), and the simulating thread now only copies them. The rows reach the file in the order written, so the
 /// bytes are those of a writer on one thread.
 pub struct TimeSeriesWriter {
     path: PathBuf,
